@@ -368,7 +368,7 @@ Bone Generator::tibia(double y_lat_outer) {
   const double Rt0 = f.R + P("gap_talus_tibia");
   const double Rt = Rt0, D = f.z_mm_tip - f.z_pf;
   (void)ht;
-  const double wmm = 0.010 * S("leg_breadth");
+  const double wmm = 0.012 * S("leg_breadth");
   s.lid1 = [=](double u, double v) {
     const double cyl = f.z_a - arc_eased(u - f.x_a, Rt, 0.7 * Rt, 0.2 * Rt, 0.5) - f.z_pf;
     const double sm = smoothstep((f.y_mm_inner - v) / wmm);
@@ -759,22 +759,34 @@ LegMesh Generator::run() {
   };
   const Vec3 t_tar = target("tarsals"), t_met = target("metatarsals"), t_pha = target("phalanges");
   // Tarsal body (navicular, cuboid, cuneiforms): from the talar head / cuboid facet to the
-  // tarsometatarsal line, lower and thinner in front (the dorsum slopes down). Its y/z centre
-  // follows the thesis CG as far as the talar head still fits inside; its x is anatomical
-  // (the thesis CG lies further forward than the tarsometatarsal line allows: reported).
+  // tarsometatarsal line, thinner in front and descending towards the metatarsal bases (the
+  // dorsum and the medial arch slope down). Its rear must hold the talar head; its y centre and
+  // the front's descent are fitted to the thesis CG (its x is set by the bone's extent).
   const double tx1 = P("tarsometatarsal_x");
   const double ta = std::max(0.5 * P("tarsal_breadth"), h.dmax + 2 * margin);
   const double tb = std::max(0.5 * P("tarsal_height"), h.dmax + 2 * margin);
   const double ylim = ta - h.dmax - margin, zlim = tb - h.dmax - margin;
-  const double tyc = std::clamp(t_tar.y, h.y - ylim, h.y + ylim);
   const double tzc = std::clamp(t_tar.z, h.z - zlim, h.z + zlim);
   const double taper = P("tarsal_front_height_ratio");
-  auto tar_box = [=](double t) {
-    const double s = smoothstep(t);
-    return SectionBox{tyc, tzc + s * (1 - taper) * tb, ta * (1 - 0.2 * s),
-                      tb * (1 - s * (1 - taper))};
+  double tyc = std::clamp(t_tar.y, h.y - ylim, h.y + ylim), drop = 0;
+  auto tar_box_of = [=](double yc, double dz) {
+    return [=](double t) {
+      const double s = smoothstep(t);
+      return SectionBox{yc, tzc + s * ((1 - taper) * tb + dz), ta * (1 - 0.2 * s),
+                        tb * (1 - s * (1 - taper))};
+    };
   };
-  Bone tar = rigid("tarsals", x_plane, tx1, tar_box, post, false, tn, tlay);
+  Bone tar;
+  // The front may descend until its underside is the arch clearance above the heel's.
+  const double drop_max =
+      std::max(0.0, -(P("heel_pad_thickness") + P("arch_clearance")) - (tzc + tb));
+  for (int it = 0; it < 12; ++it) {
+    tar = rigid("tarsals", x_plane, tx1, tar_box_of(tyc, drop), post, false, tn, tlay);
+    const Vec3 c = enclosed_centroid(surface_of(tar));
+    tyc = std::clamp(tyc + t_tar.y - c.y, h.y - ylim, h.y + ylim);
+    drop = std::clamp(drop + 1.6 * (t_tar.z - c.z), 0.0, drop_max);
+  }
+  const auto tar_box = tar_box_of(tyc, drop);
   {
     const Vec3 hc{h.x, h.y, h.z};
     relieve_concave(
@@ -787,46 +799,56 @@ LegMesh Generator::run() {
   const double mb1 = 0.009 * sfh, ma1 = 0.5 * P("metatarsal_head_breadth");
   const double ma0 = 0.5 * P("metatarsal_base_breadth");
   const SectionBox tf = tar_box(1.0);
-  // Metatarsal body: five rays fused in a fan, narrow and high at the bases (medial side lifted:
-  // transverse arch), wide and flat at the heads, which rest on the forefoot pad. The bases meet
-  // the tarsal body's front; the centre is fitted to the CG's y, the base breadth to its x (down
-  // to 3/4 of the data value: the residual is reported).
-  double myc = t_met.y, mk = 1.0;
-  const double mz0 = tf.vc;
-  Bone met;
-  for (int it = 0; it < 16; ++it) {
-    const SectionBox b0{myc, mz0, mk * ma0, 0.85 * tf.b};
-    const SectionBox b1{myc, -pad - mb1, ma1, mb1};
-    auto box = [=](double t) {
-      // Fast spread and descent from the bases: the shafts run down the arch and flatten
-      // towards the heads, which lie on the pad.
-      const double s = 1 - (1 - t) * (1 - t);
-      return SectionBox{b0.uc + s * (b1.uc - b0.uc), b0.vc + s * (b1.vc - b0.vc),
-                        b0.a + s * (b1.a - b0.a), b0.b + s * (b1.b - b0.b)};
-    };
-    met = rigid("metatarsals", mx0, mx1, box, nullptr, true, 4, 1,
-                [](double t) { return 0.35 * (1 - t) * (1 - t); });
-    const Vec3 c = enclosed_centroid(surface_of(met));
-    mk = std::clamp(mk * std::exp(3.0 * (c.x - t_met.x) / (mx1 - mx0)), 0.75, 1.0);
-    myc += t_met.y - c.y;
-  }
   const double px0 = mx1 + g_tm;
   const double px1 =
       P("foot_length") - P("heel_soft_tissue_posterior") - P("toe_soft_tissue_anterior");
-  // Phalanges: a flat toe block, tapering to the tips.
-  double pk = 0.5, pyc = t_pha.y, pzc = t_pha.z;
-  Bone pha;
-  for (int it = 0; it < 12; ++it) {
-    const SectionBox b0{pyc, pzc, 0.4 * P("foot_breadth"), 0.010 * sfh};
-    const SectionBox b1{pyc, pzc, pk * 0.4 * P("foot_breadth"), pk * 0.010 * sfh};
-    auto box = [=](double t) {
-      return SectionBox{b0.uc, b0.vc, b0.a + t * (b1.a - b0.a), b0.b + t * (b1.b - b0.b)};
-    };
-    pha = rigid("phalanges", px0, px1, box, nullptr, true);
-    const Vec3 c = enclosed_centroid(surface_of(pha));
-    pk = std::clamp(pk * std::exp(3.0 * (t_pha.x - c.x) / (px1 - px0)), 0.15, 1.0);
-    pyc += t_pha.y - c.y;
-    pzc += t_pha.z - c.z;
+  const double pa0 = P("toe_breadth_ratio") * ma1;
+  // Metatarsal body: five rays fused in a fan, high at the bases (on the tarsal front; medial side
+  // lifted: transverse arch), wide and flat at the heads, which rest on the forefoot pad across
+  // the metatarsal head breadth. Phalanges: a flat toe block behind the heads' lateral edge,
+  // tapering to the tips. Everything in front of the tarsals lies within the heads' breadth, so
+  // the footprint is the foot breadth (ANSUR II). The bases' medial edge is in line with the
+  // heads' (the straight medial border of the foot), the toes' lateral edge with the fifth
+  // head's. Fitted: the heads' y centre (least squares on both bodies' CG y: the thesis puts the
+  // toes 33 mm lateral of the metatarsals, more than the breadth allows), the base breadth (CG
+  // x) and height (CG z), the toe taper (CG x) and height (CG z).
+  double yf = 0.5 * (t_met.y + t_pha.y), mk = 1.0, myb = yf - ma1 + mk * ma0;
+  double pk = 0.5, pzc = t_pha.z, mh = 1.0;
+  Bone met, pha;
+  for (int outer = 0; outer < 8; ++outer) {
+    for (int it = 0; it < 10; ++it) {
+      // Base height fitted to the CG z (raised dorsally, its underside on the tarsal front's).
+      const double bb = 0.85 * tf.b * mh;
+      const SectionBox b0{myb, tf.vc + 0.85 * tf.b - bb, mk * ma0, bb};
+      const SectionBox b1{yf, -pad - mb1, ma1, mb1};
+      auto box = [=](double t) {
+        // Fast spread and descent from the bases: the shafts run down the arch and flatten
+        // towards the heads, which lie on the pad.
+        const double s = 1 - (1 - t) * (1 - t);
+        return SectionBox{b0.uc + s * (b1.uc - b0.uc), b0.vc + s * (b1.vc - b0.vc),
+                          b0.a + s * (b1.a - b0.a), b0.b + s * (b1.b - b0.b)};
+      };
+      met = rigid("metatarsals", mx0, mx1, box, nullptr, true, 4, 1,
+                  [](double t) { return 0.35 * (1 - t) * (1 - t); });
+      const Vec3 c = enclosed_centroid(surface_of(met));
+      mk = std::clamp(mk * std::exp(3.0 * (c.x - t_met.x) / (mx1 - mx0)), 0.75, 1.0);
+      myb = yf - ma1 + mk * ma0;
+      mh = std::clamp(mh * std::exp(-2.0 * (t_met.z - c.z) / tf.b), 0.8, 1.6);
+    }
+    const double ylat = yf + ma1;
+    for (int it = 0; it < 10; ++it) {
+      auto box = [=](double t) {
+        const double a = pa0 * (1 + t * (pk - 1)), b = 0.010 * sfh * (1 + t * (pk - 1));
+        return SectionBox{ylat - a, pzc, a, b};
+      };
+      pha = rigid("phalanges", px0, px1, box, nullptr, true);
+      const Vec3 c = enclosed_centroid(surface_of(pha));
+      pk = std::clamp(pk * std::exp(3.0 * (t_pha.x - c.x) / (px1 - px0)), 0.15, 1.0);
+      pzc += t_pha.z - c.z;
+    }
+    const double em = enclosed_centroid(surface_of(met)).y - t_met.y;
+    const double ep = enclosed_centroid(surface_of(pha)).y - t_pha.y;
+    yf -= 0.5 * (em + ep);
   }
 
   // Parts and anatomical regions by position along and around each bone.

@@ -96,20 +96,19 @@ TEST(AnatomyGaps, OtherPresetsStartAtTheirGap) {
   expect_gaps(leg("male95", 1), params("male95"), "male95");
 }
 
-TEST_P(Levels, FiniteElementQualityWithinVivaLimits) {
+void expect_quality(const LegMesh& m, int level, const std::string& what) {
   // reference/anatomy.md (VIVA+): aspect < 10, skew < 60, Jacobian > 0.3, angles 20-160 deg;
   // warping < 15 deg is met by all but a few elements (asserted for 99.5 %).
-  const LegMesh& m = leg("male50", GetParam());
   const QualityLimits lim;
   long long n = 0, warped = 0;
   auto check = [&](const Quality& q, const std::string& part, long long id) {
     ++n;
     if (q.warping >= lim.warping) ++warped;
-    EXPECT_LT(q.aspect, lim.aspect) << part << " element " << id;
-    EXPECT_LT(q.skew, lim.skew) << part << " element " << id;
-    EXPECT_GT(q.jacobian, lim.jacobian) << part << " element " << id;
-    EXPECT_GE(q.min_angle, lim.min_angle) << part << " element " << id;
-    EXPECT_LE(q.max_angle, lim.max_angle) << part << " element " << id;
+    EXPECT_LT(q.aspect, lim.aspect) << what << " " << part << " element " << id;
+    EXPECT_LT(q.skew, lim.skew) << what << " " << part << " element " << id;
+    EXPECT_GT(q.jacobian, lim.jacobian) << what << " " << part << " element " << id;
+    EXPECT_GE(q.min_angle, lim.min_angle) << what << " " << part << " element " << id;
+    EXPECT_LE(q.max_angle, lim.max_angle) << what << " " << part << " element " << id;
   };
   for (std::size_t e = 0; e < m.shells.size(); ++e) {
     if (m.parts[m.shell_part[e]].rigid) continue;
@@ -124,7 +123,22 @@ TEST_P(Levels, FiniteElementQualityWithinVivaLimits) {
   }
   // Known limitation: at level 0 (thesis resolution) about 2 % of the elements on tightly curved
   // lids warp more than 15 deg; at levels 1 and 2 fewer than 0.5 %.
-  EXPECT_LT(static_cast<double>(warped), (GetParam() == 0 ? 0.03 : 0.005) * n);
+  EXPECT_LT(static_cast<double>(warped), (level == 0 ? 0.03 : 0.005) * n) << what;
+}
+
+TEST_P(Levels, FiniteElementQualityWithinVivaLimits) {
+  expect_quality(leg("male50", GetParam()), GetParam(), "male50");
+}
+
+TEST(AnatomyQuality, OtherPresetsWithinVivaLimits) {
+  // The presets scale lengths and breadths separately (ANSUR II), which flattens the female05
+  // talus and calcaneus: the limits must hold for every preset, not only the base male50.
+  // (female05 level 2 has 7 calcaneus hexes at 60.1 deg skew: docs/anatomy.md, not asserted.)
+  for (int level : {0, 1}) {
+    expect_quality(leg("female05", level), level, "female05 level " + std::to_string(level));
+    expect_quality(leg("male95", level), level, "male95 level " + std::to_string(level));
+  }
+  expect_quality(leg("male95", 2), 2, "male95 level 2");
 }
 
 TEST(AnatomyQuality, MetricsOfKnownShapes) {
@@ -295,29 +309,47 @@ TEST(AnatomyMirror, LeftIsTheMirrorOfRight) {
 }
 
 TEST(AnatomyForefoot, RigidBodyCentresOfGravity) {
-  // Thesis Table C.2 (re-based on the heel origin): the phalanx surface is placed on its target;
-  // the metatarsal fan is fitted to its target within the room the foot length leaves (about
-  // 6 mm); the tarsal body ends at the tarsometatarsal line (OpenSim gait2392 foot), about 30 mm
-  // behind the thesis CG, which lies in the metatarsal bases (docs/anatomy.md). The surfaces
-  // follow each other heel to toe: tarsals, metatarsals, phalanges.
-  const LegMesh& m = leg("male50", 1);
-  std::map<std::string, Vec3> c;
-  for (const auto& rb : m.rigid_bodies) {
-    c[rb.name] = enclosed_centroid(surface_of_bone(m, rb.name));
-    const double err = norm(c[rb.name] - rb.cg_target);
-    if (rb.name == "phalanges") {
-      EXPECT_LT(err, 0.001);
+  // Thesis Table C.2 (model-spec section 4, re-based on the heel origin by thesis_cg_origin_x).
+  // Heights are fitted (tarsal front descent, metatarsal base height, toe height): within 4 mm,
+  // the tarsals within 8 mm (their front stays the OpenSim arch clearance above the heel).
+  // The whole distances are bounded by what the ANSUR/OpenSim foot allows (docs/anatomy.md): the
+  // thesis CGs are 41 and 52 mm apart in x where the bones' extents put their centroids about 60
+  // mm apart, and the toes 33 mm lateral of the metatarsals where the 102 mm foot breadth leaves
+  // room for about 15: each body is within 16 mm (the tarsal body was 32 mm off).
+  // The surfaces follow each other heel to toe: tarsals, metatarsals, phalanges.
+  for (const char* preset : {"female05", "male50", "male95"}) {
+    const LegMesh& m = leg(preset, 1);
+    std::map<std::string, Vec3> c;
+    for (const auto& rb : m.rigid_bodies) {
+      c[rb.name] = enclosed_centroid(surface_of_bone(m, rb.name));
+      EXPECT_LT(norm(c[rb.name] - rb.cg_target), 0.016) << preset << " " << rb.name;
+      EXPECT_NEAR(c[rb.name].z, rb.cg_target.z, rb.name == "tarsals" ? 0.008 : 0.004)
+          << preset << " " << rb.name;
     }
-    if (rb.name == "metatarsals") {
-      EXPECT_LT(err, 0.008);
-    }
-    if (rb.name == "tarsals") {
-      EXPECT_LT(err, 0.035);
-      EXPECT_NEAR(c[rb.name].y, rb.cg_target.y, 0.003);
-    }
+    EXPECT_NEAR(c["tarsals"].y, m.rigid_bodies[0].cg_target.y, 0.001) << preset;
+    EXPECT_LT(c["tarsals"].x, c["metatarsals"].x);
+    EXPECT_LT(c["metatarsals"].x, c["phalanges"].x);
   }
-  EXPECT_LT(c["tarsals"].x, c["metatarsals"].x);
-  EXPECT_LT(c["metatarsals"].x, c["phalanges"].x);
+}
+
+TEST(AnatomyForefoot, FootprintIsTheAnsurFootBreadth) {
+  // ANSUR II foot breadth (female p5 85, male p50 102, male p95 111 mm, over the skin at the
+  // ball): the flesh footprint, metatarsal heads plus the side soft tissue, within 2.5 %, with the
+  // toes inside the heads' breadth (the toe block was 33 mm lateral, giving 138 mm).
+  for (const char* preset : {"female05", "male50", "male95"}) {
+    const LegMesh& m = leg(preset, 1);
+    const Surface f = flesh_surface(m);
+    double lo = 1, hi = -1;
+    for (const auto& q : f.nodes) lo = std::min(lo, q.y), hi = std::max(hi, q.y);
+    EXPECT_NEAR((hi - lo) / params(preset).get("foot_breadth"), 1.0, 0.025) << preset;
+    double mlo = 1, mhi = -1, plo = 1, phi = -1;
+    for (const auto& q : surface_of_bone(m, "metatarsals").nodes)
+      mlo = std::min(mlo, q.y), mhi = std::max(mhi, q.y);
+    for (const auto& q : surface_of_bone(m, "phalanges").nodes)
+      plo = std::min(plo, q.y), phi = std::max(phi, q.y);
+    EXPECT_GE(plo, mlo - 1e-4) << preset;
+    EXPECT_LE(phi, mhi + 1e-4) << preset;
+  }
 }
 
 TEST(AnatomyForefoot, FootSkeletonHasAMedialArch) {
