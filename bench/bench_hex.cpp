@@ -7,7 +7,9 @@
 #include <omp.h>
 #endif
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/solver.hpp"
 #include "fe/hex8.hpp"
@@ -22,15 +24,19 @@ Model block(bool plastic) {
   const double h = 1e-3;
   for (int k = 0; k <= n; ++k)
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i) m.nodes.add(static_cast<int64_t>(m.nodes.size()) + 1, h * i, h * j, h * k);
-  auto idx = [&](int i, int j, int k) { return static_cast<int32_t>((k * (n + 1) + j) * (n + 1) + i); };
+      for (int i = 0; i <= n; ++i)
+        m.nodes.add(static_cast<int64_t>(m.nodes.size()) + 1, h * i, h * j, h * k);
+  auto idx = [&](int i, int j, int k) {
+    return static_cast<int32_t>((k * (n + 1) + j) * (n + 1) + i);
+  };
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         m.hexes.id.push_back(static_cast<int64_t>(m.hexes.size()) + 1);
         m.hexes.part_id.push_back(1);
-        m.hexes.nodes.push_back({idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k), idx(i, j + 1, k),
-                                 idx(i, j, k + 1), idx(i + 1, j, k + 1), idx(i + 1, j + 1, k + 1), idx(i, j + 1, k + 1)});
+        m.hexes.nodes.push_back({idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k),
+                                 idx(i, j + 1, k), idx(i, j, k + 1), idx(i + 1, j, k + 1),
+                                 idx(i + 1, j + 1, k + 1), idx(i, j + 1, k + 1)});
       }
   Material mat;
   mat.id = 1;
@@ -52,7 +58,8 @@ Model block(bool plastic) {
   for (size_t i = 0; i < m.nodes.size(); ++i) {
     InitialVelocity iv;
     iv.nodes = {static_cast<int32_t>(i)};
-    iv.velocity = {50.0 * m.nodes.x[i] + 5.0 * m.nodes.y[i], -15.0 * m.nodes.y[i], -15.0 * m.nodes.z[i]};
+    iv.velocity = {50.0 * m.nodes.x[i] + 5.0 * m.nodes.y[i], -15.0 * m.nodes.y[i],
+                   -15.0 * m.nodes.z[i]};
     m.initial_velocities.push_back(iv);
   }
   m.controls.end_time = 1;
@@ -73,8 +80,16 @@ void run_kernel(benchmark::State& st, bool plastic) {
   State& state = s.state();
   HexBlock& b = state.hex_blocks[0];
   HexMaterial hm{&(plastic ? mp : me).materials[0], nullptr};
-  HexKernelArgs a{state.x.data(), state.y.data(), state.z.data(), state.vx.data(), state.vy.data(),
-                  state.vz.data(), 1e-8, 1e-8, 1.5, 0.06};
+  HexKernelArgs a{state.x.data(),
+                  state.y.data(),
+                  state.z.data(),
+                  state.vx.data(),
+                  state.vy.data(),
+                  state.vz.data(),
+                  1e-8,
+                  1e-8,
+                  1.5,
+                  0.06};
   const size_t ne = b.size();
   const size_t nchunks = (ne + 255) / 256;
   for (auto _ : st) {
@@ -83,13 +98,24 @@ void run_kernel(benchmark::State& st, bool plastic) {
       hex_forces(b, hm, a, c * 256, std::min(ne, (c + 1) * 256), state.hex_force.data());
     benchmark::ClobberMemory();
   }
-  st.counters["ns_per_element"] = benchmark::Counter(static_cast<double>(ne) * st.iterations(),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_element"] =
+      benchmark::Counter(static_cast<double>(ne) * st.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   st.counters["elements"] = static_cast<double>(ne);
+  // The share of elements on the return-map branch in one more pass: 1 for the plastic case.
+  const std::vector<double> ep = b.plastic_strain;
+  hex_forces(b, hm, a, 0, ne, state.hex_force.data());
+  size_t yielding = 0;
+  for (size_t e = 0; e < ne; ++e) yielding += b.plastic_strain[e] > ep[e];
+  st.counters["yielding"] = static_cast<double>(yielding) / static_cast<double>(ne);
 }
 
-void BM_HexKernelElastic(benchmark::State& st) { run_kernel(st, false); }
-void BM_HexKernelPlastic(benchmark::State& st) { run_kernel(st, true); }
+void BM_HexKernelElastic(benchmark::State& st) {
+  run_kernel(st, false);
+}
+void BM_HexKernelPlastic(benchmark::State& st) {
+  run_kernel(st, true);
+}
 
 void BM_HexCycle(benchmark::State& st) {
 #ifdef _OPENMP
@@ -98,13 +124,35 @@ void BM_HexCycle(benchmark::State& st) {
   static Model mp = block(true);
   Solver s(mp);
   for (auto _ : st) s.cycle();
-  st.counters["ns_per_element"] = benchmark::Counter(static_cast<double>(mp.hexes.size()) * st.iterations(),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_element"] =
+      benchmark::Counter(static_cast<double>(mp.hexes.size()) * st.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// On a shared machine the fastest repetition is the least disturbed one: report it with the
+// median (--benchmark_repetitions=5 --benchmark_report_aggregates_only=true).
+double fastest(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
 }
 
 }  // namespace
 
-BENCHMARK(BM_HexKernelElastic)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_HexKernelPlastic)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_HexCycle)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_HexKernelElastic)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_HexKernelPlastic)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_HexCycle)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
 BENCHMARK_MAIN();
