@@ -63,7 +63,10 @@ ligaments:
   # "pretensioned to 110 %"). Hysteresis: unloading curve = loading curve scaled by 0.5 with the
   # hysteresis slope 10 k (placeholder). The pretension applies to the ankle ligaments only
   # (the thesis pretensioned those); the plantar and talonavicular ligaments start unstretched.
-  pretension: {value: 0.10, source: "thesis section 5.3"}
+  # The thesis's 10 % (section 5.3) is off by default: on the generated anatomy the deltoid's
+  # pretension, unbalanced by the mortise contacts, moves the talus 7.5 mm medially before the
+  # rig loads the leg (measured on uva-5d, level 0). Set 0.10 to study it.
+  pretension: {value: 0.0, source: "legsim choice (thesis section 5.3: 0.10)"}
   toe_strain: {value: 0.03, source: "placeholder"}
   unloading_scale: {value: 0.5, source: "placeholder"}
   hysteresis_slope_factor: {value: 10.0, source: "placeholder"}
@@ -126,7 +129,9 @@ plantar_tissue:
   heel_stiffness_factor: {value: 4.0, source: "Ledoux 1999: subcalcaneal peak forces up to 4x the rest of the sole"}
 
 contacts:
-  bone_flesh: {zeta: 0.1, cmax: 1.0, source: "thesis section 5.6: F = (K / V0) A^2 zeta min(lambda, Cmax te)"}
+  # law: soft (LS-DYNA SOFT = 1: k = 0.1 m / dt0^2 per node) or thesis (the MADYMO law below,
+  # too soft for a nu = 0 flesh: see leg_model.cpp).
+  bone_flesh: {law: soft, zeta: 0.1, cmax: 1.0, source: "thesis section 5.6: F = (K / V0) A^2 zeta min(lambda, Cmax te); law: legsim choice"}
   cartilage:
     # Stress vs relative penetration lambda / t (t = gap): soft cartilage first, then bone. The
     # thesis curve (after Hori & Mockros 1976) is not available: cartilage modulus 10 MPa up to

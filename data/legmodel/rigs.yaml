@@ -9,16 +9,23 @@ uva:
   # 0.2-2.2 m of bolt compression, so it is read as 850 N/mm (a unit slip).
   femur_bolt_stiffness: {value: 8.5e5, unit: "N/m", source: "thesis (850, read as N/mm)"}
   # Foam: engineering stress vs engineering compressive strain of the pads (polyurethane foam; the
-  # thesis curves are figures we do not have). Placeholder shaped after flexible PU foams: a linear
-  # part to 5 % strain, a plateau, and densification beyond 60 %.
+  # thesis curves are figures we do not have). Placeholder shaped after flexible PU foams (a linear
+  # part to 5 % strain, a plateau, densification beyond 60 %), at a plateau of 0.15 MPa so that the
+  # clamping forces of Table D.1 (200-1900 N) leave the pads short of densification.
   foam_curve:
     strain: [0.0, 0.05, 0.30, 0.60, 0.75, 0.85, 0.92]
-    stress: [0.0, 2.0e4, 3.0e4, 6.0e4, 2.0e5, 8.0e5, 4.0e6]
-    source: "placeholder (flexible polyurethane foam shape)"
+    stress: [0.0, 1.0e5, 1.5e5, 3.0e5, 1.0e6, 4.0e6, 2.0e7]
+    source: "placeholder (flexible polyurethane foam shape, medium density)"
+  foam_unloading_scale: {value: 0.2, source: "placeholder: unloading at 20 % of the loading stress (LS-DYNA 057 HU)"}
+  foam_hysteresis_slope_factor: {value: 2.0, source: "legsim choice: hysteresis slope = 2 x the steepest loading slope"}
   foam_density: {value: 60.0, source: "placeholder (flexible PU foam, 30-80 kg/m^3)"}
-  footplate_mass: {value: 2.0, source: "placeholder (plate and load cell; the piston is driven by the pulse)"}
+  footplate_mass: {value: 0.5, source: "placeholder (the plate in front of the load cell; the piston behind it is driven by the pulse)"}
   kneeplate_mass: {value: 2.0, source: "placeholder"}
-  clamping_time: {value: 0.1, source: "thesis: knee plate moved over 100-300 ms; 100 ms used"}
+  # Quasi-static clamping: the footplate load ramped over 60 % of the clamping time, then held,
+  # under mass-proportional damping that is switched off over the last 10 % (the thesis moved the
+  # knee plate over 100-300 ms; damping reaches the same rest state in a fraction of that).
+  clamping_time: {value: 0.03, source: "legsim choice (thesis: 100-300 ms undamped)"}
+  clamping_damping: {value: 100.0, unit: "1/s", source: "legsim choice: about critical for the leg on its pads"}
   impact_duration: {value: 0.1, source: "model-spec: 100 ms after clamping"}
   # Footplate pulse: velocity v(t) = V sin^2(pi t / T) for 0 <= t <= T, zero after. Its peak
   # acceleration is pi V / T and its travel V T / 2, so V = sqrt(2 A D / pi) and T = pi V / A give

@@ -44,6 +44,10 @@ struct ContactSide {
   std::vector<int32_t> nodes;     // node indices (slave nodes of a node-to-surface contact)
   double thickness = -1;         // SST/MST: shell thickness for the offset, m; < 0: from the shells
   double stiffness_scale = 1.0;  // SFS/SFM
+  // Shells as a one-sided surface, on the side their normal points to (a closed surface with
+  // outward normals, such as a bone's cortex). Two-sided shells learn each node's side at first
+  // sight, which is ambiguous for nodes that start on the shell (a flesh mesh built on it).
+  bool one_sided_shells = false;
 };
 
 struct ContactDef {

@@ -285,7 +285,7 @@ class ContactComponent final : public Component {
       Seg g;
       g.n = m.shells.nodes[e];
       g.tri = contact::is_triangle(g.n);
-      g.two_sided = true;
+      g.two_sided = !side.one_sided_shells;
       const int p = m.part_index(m.shells.part_id[e]);
       double t = side.thickness;
       if (t < 0) {

@@ -1,11 +1,12 @@
 #include "engine/solver.hpp"
 
 #include "engine/component.hpp"
+#include "fe/foam.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fmt/format.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -48,9 +49,9 @@ Solver::Solver(const Model& model) : model_(model) {
   s.x = model.nodes.x;
   s.y = model.nodes.y;
   s.z = model.nodes.z;
-  for (auto* v : {&s.vx, &s.vy, &s.vz, &s.ax, &s.ay, &s.az, &s.fx, &s.fy, &s.fz, &s.ix, &s.iy, &s.iz,
-                  &s.cx, &s.cy, &s.cz, &s.mass, &s.mass0,
-                  &vpre_x_, &vpre_y_, &vpre_z_, &vold_x_, &vold_y_, &vold_z_})
+  for (auto* v : {&s.vx,    &s.vy,    &s.vz,    &s.ax,    &s.ay,    &s.az,    &s.fx,   &s.fy,
+                  &s.fz,    &s.ix,    &s.iy,    &s.iz,    &s.cx,    &s.cy,    &s.cz,   &s.mass,
+                  &s.mass0, &vpre_x_, &vpre_y_, &vpre_z_, &vold_x_, &vold_y_, &vold_z_})
     v->assign(n, 0.0);
   s.fixed.assign(n, 0);
   for (const auto& c : model.constraints)
@@ -73,14 +74,14 @@ void Solver::add_derived_channels() {
       size_t k = 0;
       while (k < channels_.size() && channels_[k].name != name) ++k;
       if (k == channels_.size())
-        throw InputError(fmt::format("derived channel '{}': channel '{}' does not exist", d.name, name));
+        throw InputError(
+            fmt::format("derived channel '{}': channel '{}' does not exist", d.name, name));
       terms.emplace_back(k, coef);
     }
     // Copies of the terms' value functions: later additions to channels_ cannot invalidate them.
     std::vector<std::pair<std::function<double(const Model&, const State&)>, double>> fns;
     for (const auto& [k, coef] : terms) fns.emplace_back(channels_[k].value, coef);
-    Channel c{d.name, d.unit, d.convention,
-              [fns](const Model& m, const State& s) {
+    Channel c{d.name, d.unit, d.convention, [fns](const Model& m, const State& s) {
                 double v = 0;
                 for (const auto& [f, coef] : fns) v += coef * f(m, s);
                 return v;
@@ -141,6 +142,7 @@ void Solver::build_blocks() {
     if (mat.foam_loading_curve >= 0) hm.foam_loading = &m.curves[mat.foam_loading_curve];
     if (mat.foam_unloading_curve >= 0) hm.foam_unloading = &m.curves[mat.foam_unloading_curve];
     hex_materials_.push_back(hm);
+    if (is_foam(mat.kind)) foam_prepare(b, m.nodes.x.data(), m.nodes.y.data(), m.nodes.z.data());
   }
   s.hex_force.assign(24 * offset, 0.0);
   // Incidence in (block, element, local node) order: the assembly sums in that fixed order.
@@ -154,7 +156,8 @@ void Solver::build_blocks() {
   for (const auto& b : s.hex_blocks)
     for (size_t e = 0; e < b.size(); ++e)
       for (int k = 0; k < 8; ++k)
-        s.hex_incidence.slots[fill[b.conn[8 * e + k]]++] = static_cast<int64_t>(8 * (b.offset + e) + k);
+        s.hex_incidence.slots[fill[b.conn[8 * e + k]]++] =
+            static_cast<int64_t>(8 * (b.offset + e) + k);
 }
 
 void Solver::compute_masses() {
@@ -171,8 +174,10 @@ void Solver::compute_masses() {
       }
       const double v = hex_volume_exact(xe, ye, ze);
       if (!(v > 0))
-        throw InputError(fmt::format("solid element {} (part {}) has a non-positive volume ({:.3e} m^3): "
-                                     "check its node order", b.elem_id[e], model_.parts[b.part].id, v));
+        throw InputError(
+            fmt::format("solid element {} (part {}) has a non-positive volume ({:.3e} m^3): "
+                        "check its node order",
+                        b.elem_id[e], model_.parts[b.part].id, v));
       b.volume0[e] = b.volume[e] = v;
       // Lumped mass: an eighth of the element's mass to each node, in fixed order.
       for (int k = 0; k < 8; ++k) s.mass0[b.conn[8 * e + k]] += rho * v / 8.0;
@@ -243,18 +248,28 @@ void Solver::add_default_channels() {
   for (size_t w = 0; w < model_.rigid_walls.size(); ++w) {
     const int64_t id = model_.rigid_walls[w].id;
     for (int c = 0; c < 3; ++c)
-      add_channel({fmt::format("wall{}_F{}", id, axes[c]), "N", "force of the nodes on the wall, global axes",
+      add_channel({fmt::format("wall{}_F{}", id, axes[c]), "N",
+                   "force of the nodes on the wall, global axes",
                    [w, c](const Model&, const State& s) { return s.wall_force[w][c]; }});
     add_channel({fmt::format("wall{}_Fn", id), "N", "normal force, pushing the wall positive",
-                 [w](const Model& m, const State& s) { return -dot(s.wall_force[w], m.rigid_walls[w].normal); }});
+                 [w](const Model& m, const State& s) {
+                   return -dot(s.wall_force[w], m.rigid_walls[w].normal);
+                 }});
   }
 }
 
 void Solver::element_forces() {
   State& s = state_;
-  HexKernelArgs args{s.x.data(),  s.y.data(), s.z.data(),  s.vx.data(),
-                     s.vy.data(), s.vz.data(), s.dt_prev, s.dt_prev2,
-                     model_.controls.bulk_viscosity_q1, model_.controls.bulk_viscosity_q2};
+  HexKernelArgs args{s.x.data(),
+                     s.y.data(),
+                     s.z.data(),
+                     s.vx.data(),
+                     s.vy.data(),
+                     s.vz.data(),
+                     s.dt_prev,
+                     s.dt_prev2,
+                     model_.controls.bulk_viscosity_q1,
+                     model_.controls.bulk_viscosity_q2};
   // Initial positions for the total-Lagrangian foams (fe/foam.hpp).
   args.x0 = model_.nodes.x.data();
   args.y0 = model_.nodes.y.data();
@@ -278,8 +293,9 @@ void Solver::element_forces() {
       f.what = "inverted_element";
       f.element = b.elem_id[inverted];
       f.part = model_.parts[b.part].id;
-      f.reason = fmt::format("solid element {} of part {} inverted (negative volume) at t = {:.6e} s",
-                             f.element, f.part, s.time);
+      f.reason =
+          fmt::format("solid element {} of part {} inverted (negative volume) at t = {:.6e} s",
+                      f.element, f.part, s.time);
       fail(f);
     }
   }
@@ -347,8 +363,10 @@ void Solver::compute_forces() {
         FailureInfo fi;
         fi.what = "nan";
         fi.node = model_.nodes.id[i];
-        fi.reason = fmt::format("the acceleration of node {} is not a finite number at t = {:.6e} s "
-                                "(cycle {})", fi.node, s.time, s.cycle);
+        fi.reason = fmt::format(
+            "the acceleration of node {} is not a finite number at t = {:.6e} s "
+            "(cycle {})",
+            fi.node, s.time, s.cycle);
         fail(fi);
       }
     }
@@ -380,8 +398,11 @@ void Solver::stable_timestep() {
   }
   double dt = dtmin * model_.controls.timestep_scale;
   if (model_.controls.max_timestep > 0) dt = std::min(dt, model_.controls.max_timestep);
-  if (s.cycle == 0 && model_.controls.initial_timestep > 0) dt = std::min(dt, model_.controls.initial_timestep);
-  if (dtmin >= 1e30) dt = model_.controls.max_timestep > 0 ? model_.controls.max_timestep : model_.controls.end_time / 1000;
+  if (s.cycle == 0 && model_.controls.initial_timestep > 0)
+    dt = std::min(dt, model_.controls.initial_timestep);
+  if (dtmin >= 1e30)
+    dt = model_.controls.max_timestep > 0 ? model_.controls.max_timestep
+                                          : model_.controls.end_time / 1000;
   s.dt = dt;
   s.dt_control_element = elem;
   s.dt_control_part = part;
@@ -395,8 +416,10 @@ void Solver::stable_timestep() {
     f.what = "timestep_collapse";
     f.element = elem;
     f.part = part;
-    f.reason = fmt::format("the time step collapsed to {:.3e} s (initial {:.3e} s), controlled by element "
-                           "{} of part {}, at t = {:.6e} s", dt, s.dt_initial, elem, part, s.time);
+    f.reason = fmt::format(
+        "the time step collapsed to {:.3e} s (initial {:.3e} s), controlled by element "
+        "{} of part {}, at t = {:.6e} s",
+        dt, s.dt_initial, elem, part, s.time);
     fail(f);
   }
 }
@@ -438,7 +461,8 @@ void Solver::update_velocities() {
       Vec3 vt = v - vn * rw.normal;
       const double vt_norm = norm(vt);
       Vec3 dv = dvn * rw.normal;
-      if (rw.friction > 0 && vt_norm > 0) dv -= (std::min(vt_norm, rw.friction * dvn) / vt_norm) * vt;
+      if (rw.friction > 0 && vt_norm > 0)
+        dv -= (std::min(vt_norm, rw.friction * dvn) / vt_norm) * vt;
       const Vec3 vnew = v + dv;
       const Vec3 vold{old_x[i], old_y[i], old_z[i]};
       wall_work += s.mass[i] * dot(dv, 0.5 * (vold + vnew));
@@ -476,15 +500,24 @@ void Solver::update_velocities() {
     if (t_next < pm.birth || s.time > pm.death) continue;
     const Curve& cv = model_.curves[pm.curve];
     double* v = pm.component == 0 ? s.vx.data() : (pm.component == 1 ? s.vy.data() : s.vz.data());
-    const double* x = pm.component == 0 ? s.x.data() : (pm.component == 1 ? s.y.data() : s.z.data());
-    const double* x0 = pm.component == 0 ? model_.nodes.x.data()
-                                          : (pm.component == 1 ? model_.nodes.y.data() : model_.nodes.z.data());
-    const double* vold = pm.component == 0 ? old_x.data() : (pm.component == 1 ? old_y.data() : old_z.data());
+    const double* x =
+        pm.component == 0 ? s.x.data() : (pm.component == 1 ? s.y.data() : s.z.data());
+    const double* x0 = pm.component == 0
+                           ? model_.nodes.x.data()
+                           : (pm.component == 1 ? model_.nodes.y.data() : model_.nodes.z.data());
+    const double* vold =
+        pm.component == 0 ? old_x.data() : (pm.component == 1 ? old_y.data() : old_z.data());
     for (int32_t i : pm.nodes) {
       switch (pm.kind) {
-        case MotionKind::velocity: v[i] = pm.scale * cv.eval(t_half); break;
-        case MotionKind::displacement: v[i] = (pm.scale * cv.eval(t_next) - (x[i] - x0[i])) / s.dt; break;
-        case MotionKind::acceleration: v[i] = vold[i] + dta * pm.scale * cv.eval(s.time); break;
+        case MotionKind::velocity:
+          v[i] = pm.scale * cv.eval(t_half);
+          break;
+        case MotionKind::displacement:
+          v[i] = (pm.scale * cv.eval(t_next) - (x[i] - x0[i])) / s.dt;
+          break;
+        case MotionKind::acceleration:
+          v[i] = vold[i] + dta * pm.scale * cv.eval(s.time);
+          break;
       }
     }
   }
@@ -538,7 +571,8 @@ void Solver::update_velocities() {
   s.energy.damping += damp;
   if (s.rotations) {
     for (size_t i = 0; i < n; ++i)
-      ke += 0.5 * s.inertia[i] * (old_wx_[i] * s.wx[i] + old_wy_[i] * s.wy[i] + old_wz_[i] * s.wz[i]);
+      ke +=
+          0.5 * s.inertia[i] * (old_wx_[i] * s.wx[i] + old_wy_[i] * s.wy[i] + old_wz_[i] * s.wz[i]);
   }
   for (const auto& c : components_) ke += c->kinetic_energy(model_, s);
   s.energy.kinetic = ke;
@@ -573,10 +607,10 @@ void Solver::check_energy() {
     if (r < model_.controls.energy_ratio_min || r > model_.controls.energy_ratio_max) {
       FailureInfo f;
       f.what = "energy_ratio";
-      f.reason = fmt::format("the energy ratio is {:.4f}, outside [{}, {}], at t = {:.6e} s (cycle {}): "
-                             "the run is unstable or a constraint does work it should not",
-                             r, model_.controls.energy_ratio_min, model_.controls.energy_ratio_max, s.time,
-                             s.cycle);
+      f.reason = fmt::format(
+          "the energy ratio is {:.4f}, outside [{}, {}], at t = {:.6e} s (cycle {}): "
+          "the run is unstable or a constraint does work it should not",
+          r, model_.controls.energy_ratio_min, model_.controls.energy_ratio_max, s.time, s.cycle);
       fail(f);
     }
   }
@@ -623,7 +657,9 @@ void Solver::run(const RunOptions& opt, Observer& obs) {
   State& s = state_;
   const double end = opt.end_time > 0 ? opt.end_time : model_.controls.end_time;
   const auto t0 = std::chrono::steady_clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   if (!forces_ready_) compute_forces();
   obs.on_start(model_, s, channels_);
 
@@ -637,7 +673,7 @@ void Solver::run(const RunOptions& opt, Observer& obs) {
   obs.on_history(model_, s, s.time, cur);
   obs.on_energy(model_, s);
   refresh_summary();
-      obs.on_field(model_, s);
+  obs.on_field(model_, s);
   int64_t nh = 1, nf = 1, ne = 1;
   double t_prev = s.time;
   double last_progress = 0;
@@ -652,7 +688,8 @@ void Solver::run(const RunOptions& opt, Observer& obs) {
     // History channels at exact multiples of the interval, interpolated between cycles.
     while (nh * dh <= s.time + eps) {
       const double th = nh * dh;
-      const double w = s.time > t_prev ? std::clamp((th - t_prev) / (s.time - t_prev), 0.0, 1.0) : 1.0;
+      const double w =
+          s.time > t_prev ? std::clamp((th - t_prev) / (s.time - t_prev), 0.0, 1.0) : 1.0;
       for (size_t c = 0; c < cur.size(); ++c) interp[c] = prev[c] + w * (cur[c] - prev[c]);
       obs.on_history(model_, s, th, interp);
       ++nh;

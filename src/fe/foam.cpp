@@ -30,21 +30,21 @@ double FoamLaw::update(double& s_hyst, double e_prev, double e, double& tangent)
   return s_hyst + lockup(e);
 }
 
-void symmetric_eigen3(const double a_in[3][3], double w[3], double v[3][3]) {
-  double a[3][3];
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      a[i][j] = a_in[i][j];
-      v[i][j] = i == j ? 1.0 : 0.0;
-    }
+namespace {
+
+// Cyclic Jacobi sweeps on a (in place), accumulating the rotations into the columns of v
+// (Golub & Van Loan, Matrix Computations, 8.5.2); stops when the off-diagonal part is below
+// tol2 times the diagonal (both as squared norms).
+void jacobi_sweeps(double a[3][3], double v[3][3], double tol2) {
   for (int sweep = 0; sweep < 50; ++sweep) {
     const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
     const double diag = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
-    if (off <= 1e-30 * diag) break;
+    if (off <= tol2 * diag) return;
     for (int p = 0; p < 2; ++p)
       for (int q = p + 1; q < 3; ++q) {
         if (a[p][q] == 0.0) continue;
-        // Rotation that zeroes a[p][q] (Golub & Van Loan, Matrix Computations, 8.5.2).
+        // The smaller of the two rotations (|angle| <= 45 deg) that zero a[p][q]: from a good
+        // starting basis the columns then stay close to where they were.
         const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
         const double t =
             (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
@@ -66,6 +66,18 @@ void symmetric_eigen3(const double a_in[3][3], double w[3], double v[3][3]) {
         }
       }
   }
+}
+
+}  // namespace
+
+void symmetric_eigen3(const double a_in[3][3], double w[3], double v[3][3]) {
+  double a[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      a[i][j] = a_in[i][j];
+      v[i][j] = i == j ? 1.0 : 0.0;
+    }
+  jacobi_sweeps(a, v, 1e-30);
   int idx[3] = {0, 1, 2};
   std::sort(idx, idx + 3, [&](int i, int j) { return a[i][i] < a[j][j]; });
   double vs[3][3];
@@ -77,13 +89,95 @@ void symmetric_eigen3(const double a_in[3][3], double w[3], double v[3][3]) {
     for (int c = 0; c < 3; ++c) v[r][c] = vs[r][c];
 }
 
+void symmetric_eigen3_from(const double a_in[3][3], double w[3], double v[3][3]) {
+  // a' = V^T A V in the starting basis.
+  double av[3][3], a[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      av[i][j] = a_in[i][0] * v[0][j] + a_in[i][1] * v[1][j] + a_in[i][2] * v[2][j];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      a[i][j] = v[0][i] * av[0][j] + v[1][i] * av[1][j] + v[2][i] * av[2][j];
+  // Symmetrise against round-off, then finish to a relative off-diagonal of 1e-12.
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) a[i][j] = a[j][i] = 0.5 * (a[i][j] + a[j][i]);
+  jacobi_sweeps(a, v, 1e-24);
+  for (int c = 0; c < 3; ++c) w[c] = a[c][c];
+}
+
 namespace {
+// Natural coordinates of the nodes (LS-DYNA node order).
+constexpr double kXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
+constexpr double kEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
+constexpr double kZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+
+// J_ij = d p_i / d xi_j at the element centre = (1/8) sum_I p_Ii xi_Ij for nodal vectors p.
+void centre_jacobian(const double px[8], const double py[8], const double pz[8], double j[3][3]) {
+  const double* p[3] = {px, py, pz};
+  for (int i = 0; i < 3; ++i) {
+    double s0 = 0, s1 = 0, s2 = 0;
+    for (int n = 0; n < 8; ++n) {
+      s0 += p[i][n] * kXi[n];
+      s1 += p[i][n] * kEta[n];
+      s2 += p[i][n] * kZeta[n];
+    }
+    j[i][0] = 0.125 * s0;
+    j[i][1] = 0.125 * s1;
+    j[i][2] = 0.125 * s2;
+  }
+}
+
+// Inverse of a 3x3 matrix; returns its determinant (the inverse is left unset when it is 0).
+double invert3(const double m[3][3], double r[3][3]) {
+  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+  const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+  const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
+  if (det == 0.0) return det;
+  const double inv = 1.0 / det;
+  r[0][0] = c00 * inv;
+  r[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv;
+  r[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv;
+  r[1][0] = c01 * inv;
+  r[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * inv;
+  r[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * inv;
+  r[2][0] = c02 * inv;
+  r[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * inv;
+  r[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * inv;
+  return det;
+}
+
+void mat_mul3(const double a[3][3], const double b[3][3], double c[3][3]) {
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) c[i][k] = a[i][0] * b[0][k] + a[i][1] * b[1][k] + a[i][2] * b[2][k];
+}
+
 // Hourglass base vectors (Flanagan & Belytschko 1981), LS-DYNA node order.
 constexpr double kGamma[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
                                  {1, 1, -1, -1, -1, -1, 1, 1},
                                  {1, -1, -1, 1, -1, 1, 1, -1},
                                  {-1, 1, -1, 1, 1, -1, 1, -1}};
 }  // namespace
+
+void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double* z0) {
+  b.history.assign(kFoamHistory * b.size(), 0.0);
+  for (size_t e = 0; e < b.size(); ++e) {
+    double* h = &b.history[kFoamHistory * e];
+    for (int i = 0; i < 3; ++i) h[6 + 3 * i + i] = 1.0;  // basis: the global axes
+    double px[8], py[8], pz[8], j0[3][3], ji[3][3];
+    for (int n = 0; n < 8; ++n) {
+      const int32_t k = b.conn[8 * e + n];
+      px[n] = x0[k];
+      py[n] = y0[k];
+      pz[n] = z0[k];
+    }
+    centre_jacobian(px, py, pz, j0);
+    // A degenerate initial element keeps J0^-1 = 0: the mesh check rejects it before the run.
+    if (invert3(j0, ji) != 0.0)
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) h[15 + 3 * i + k] = ji[i][k];
+  }
+}
 
 HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
                                 size_t begin, size_t end, double* force) {
@@ -103,15 +197,12 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
       continue;
     }
     const int32_t* cn = &b.conn[8 * e];
-    double xe[8], ye[8], ze[8], x0[8], y0[8], z0[8], vx[8], vy[8], vz[8], xm[8], ym[8], zm[8];
+    double xe[8], ye[8], ze[8], vx[8], vy[8], vz[8], xm[8], ym[8], zm[8];
     for (int n = 0; n < 8; ++n) {
       const int32_t k = cn[n];
       xe[n] = a.x[k];
       ye[n] = a.y[k];
       ze[n] = a.z[k];
-      x0[n] = a.x0[k];
-      y0[n] = a.y0[k];
-      z0[n] = a.z0[k];
       vx[n] = a.vx[k];
       vy[n] = a.vy[k];
       vz[n] = a.vz[k];
@@ -119,7 +210,7 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
       ym[n] = ye[n] - 0.5 * dt * vy[n];
       zm[n] = ze[n] - 0.5 * dt * vz[n];
     }
-    double bn[3][8], bm[3][8], b0[3][8];
+    double bn[3][8];
     const double vn = hex_centre_gradients(xe, ye, ze, bn);
     if (!(vn > 0)) {
       if (status.inverted < 0) status.inverted = static_cast<int64_t>(e);
@@ -127,35 +218,42 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
       b.dt_stable[e] = 0;
       continue;
     }
-    const double vm = hex_centre_gradients(xm, ym, zm, bm);
-    hex_centre_gradients(x0, y0, z0, b0);
+    double* h = &b.history[kFoamHistory * e];
+    double j0i[3][3];
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) j0i[i][k] = h[15 + 3 * i + k];
+    // Rate of deformation at the mid-step configuration, L = (dv/dxi) (dx/dxi)^-1 at the centre
+    // (the centre gradients of hex8.cpp in product form).
     double d[3][3] = {};
-    if (vm > 0) {
-      double l[3][3] = {};
-      for (int n = 0; n < 8; ++n) {
-        const double v[3] = {vx[n], vy[n], vz[n]};
+    double vm = vn;
+    {
+      double jm[3][3], jmi[3][3], jv[3][3];
+      centre_jacobian(xm, ym, zm, jm);
+      const double detm = invert3(jm, jmi);
+      if (detm > 0) {
+        vm = 8.0 * detm;
+        centre_jacobian(vx, vy, vz, jv);
+        double l[3][3];
+        mat_mul3(jv, jmi, l);
         for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) l[i][k] += v[i] * bm[k][n];
+          for (int k = 0; k < 3; ++k) d[i][k] = 0.5 * (l[i][k] + l[k][i]);
       }
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) d[i][k] = 0.5 * (l[i][k] + l[k][i]);
     }
-    // Deformation gradient F = dx/dX at the centre and the left Cauchy-Green tensor F F^T.
-    double f[3][3] = {};
-    for (int n = 0; n < 8; ++n) {
-      const double p[3] = {xe[n], ye[n], ze[n]};
-      for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) f[i][k] += p[i] * b0[k][n];
-    }
+    // Deformation gradient F = J J0^-1 at the centre and the left Cauchy-Green tensor F F^T.
+    double jc[3][3], f[3][3];
+    centre_jacobian(xe, ye, ze, jc);
+    mat_mul3(jc, j0i, f);
     double bl[3][3];
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k)
         bl[i][k] = f[i][0] * f[k][0] + f[i][1] * f[k][1] + f[i][2] * f[k][2];
     double lam2[3], nv[3][3];
-    symmetric_eigen3(bl, lam2, nv);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) nv[i][k] = h[6 + 3 * i + k];
+    symmetric_eigen3_from(bl, lam2, nv);
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) h[6 + 3 * i + k] = nv[i][k];
     const double J = vn / b.volume0[e];
-    double* h =
-        &b.history[6 * e];  // per principal direction (most compressed first): stress, strain
     double sp[3], tangent = 0;
     for (int i = 0; i < 3; ++i) {
       const double lam = std::sqrt(std::max(lam2[i], 0.0));
@@ -202,7 +300,7 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
     for (int cc = 0; cc < 3; ++cc) work += 0.5 * (b.stress[cc][e] + s[cc]) * dv[cc];
     for (int cc = 3; cc < 6; ++cc) work += (b.stress[cc][e] + s[cc]) * dv[cc];
     work -= 0.5 * (b.bulk_q[e] + q) * trd;
-    b.d_internal[e] = work * (vm > 0 ? vm : vn) * dt;
+    b.d_internal[e] = work * vm * dt;
     b.bulk_q[e] = q;
     b.volume[e] = vn;
     for (int cc = 0; cc < 6; ++cc) b.stress[cc][e] = s[cc];

@@ -56,14 +56,29 @@ struct FoamLaw {
   double update(double& s_hyst, double e_prev, double e, double& tangent) const;
 };
 
+// Per-element foam state in HexBlock::history: the 1-D law's (stress, strain) per principal
+// direction, the principal basis of the last cycle (columns, the warm start of the next
+// eigen-decomposition, which also keeps each direction's history attached to the same material
+// direction), and the inverse of the initial centre Jacobian (F = J J0^-1 without recomputing the
+// initial gradients every cycle).
+inline constexpr int kFoamHistory = 6 + 9 + 9;
+
+// Sizes and fills the foam state of a block from the initial positions (once, before the run).
+void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double* z0);
+
 // hex_forces for foam blocks: the one-point hexahedron of hex8.cpp (gradients, Flanagan-
 // Belytschko hourglass control, bulk viscosity, stable step, work) with the stress from the
-// total deformation; needs the initial coordinates (HexKernelArgs::x0, y0, z0).
+// total deformation; needs foam_prepare.
 HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
                                 size_t begin, size_t end, double* force);
 
 // Eigenvalues and eigenvectors (columns of v) of a symmetric 3x3 matrix by cyclic Jacobi
 // rotations; eigenvalues ascending.
 void symmetric_eigen3(const double a[3][3], double w[3], double v[3][3]);
+
+// The same from a starting basis v (columns, orthonormal): rotates a into it and finishes with
+// Jacobi sweeps, which from a nearly diagonalising basis converge in one or two. Eigenvalues in
+// the order of the basis columns (not sorted), so a direction keeps its index from cycle to cycle.
+void symmetric_eigen3_from(const double a[3][3], double w[3], double v[3][3]);
 
 }  // namespace legsim

@@ -1,4 +1,5 @@
 #include "injury/assess.hpp"
+#include "injury/vibration.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -157,6 +158,13 @@ void add_injury_to_summary(const std::string& dir, const InjuryOptions& o) {
   const fs::path path = fs::path(dir) / "summary.json";
   json summary = read_json_file(path.string());
   summary["injury"] = injury;
+  // Vibration check of the tibia load cell (raw channels), beside the assessment.
+  const fs::path channels = fs::path(dir) / "channels.csv";
+  if (fs::exists(channels)) {
+    const ChannelTable t = read_channel_csv(channels.string());
+    summary["spectra"] = tibia_spectra(t);
+    write_spectra_csv(t, dir);
+  }
   const fs::path tmp = fs::path(dir) / "summary.json.tmp";
   {
     std::ofstream out(tmp);

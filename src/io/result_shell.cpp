@@ -115,10 +115,31 @@ void add_shell_summary(const Model& m, const State& s, nlohmann::json& j) {
   for (const auto& b : s.shell_blocks)
     for (uint8_t a : b.alive) shell += a ? 0 : 1;
   j["eroded"] = {{"solid", solid}, {"shell", shell}, {"total", solid + shell}};
-  nlohmann::json parts = nlohmann::json::object();
+  // Each part's physical element mass, for the added-mass ratio an analyst checks (crash practice:
+  // a few percent per part at most).
+  std::vector<double> physical(m.parts.size(), 0.0);
+  for (const auto& b : s.hex_blocks) {
+    const double rho = m.materials[b.material].density;
+    for (double v : b.volume0) physical[b.part] += rho * v;
+  }
+  for (const auto& b : s.shell_blocks) {
+    const double rho = m.materials[b.material].density;
+    for (size_t e = 0; e < b.size(); ++e) physical[b.part] += rho * b.thickness0[e] * b.area0[e];
+  }
+  nlohmann::json parts = nlohmann::json::object(), ratio = nlohmann::json::object();
+  double worst = 0;
   for (size_t p = 0; p < s.part_added_mass.size() && p < m.parts.size(); ++p)
-    if (s.part_added_mass[p] > 0) parts[std::to_string(m.parts[p].id)] = s.part_added_mass[p];
+    if (s.part_added_mass[p] > 0) {
+      const std::string id = std::to_string(m.parts[p].id);
+      parts[id] = s.part_added_mass[p];
+      if (physical[p] > 0) {
+        ratio[id] = s.part_added_mass[p] / physical[p];
+        worst = std::max(worst, s.part_added_mass[p] / physical[p]);
+      }
+    }
   j["added_mass"]["parts"] = parts;
+  j["added_mass"]["part_ratio"] = ratio;
+  j["added_mass"]["max_part_ratio"] = worst;
 }
 
 }  // namespace legsim

@@ -17,7 +17,7 @@ namespace legsim {
 namespace {
 
 ContactSide read_side(const yaml::Map& m, const Model& model) {
-  m.allow({"parts", "segment_set", "node_set", "nodes", "thickness", "scale"});
+  m.allow({"parts", "segment_set", "node_set", "nodes", "thickness", "scale", "one_sided"});
   ContactSide s;
   if (m.has("parts")) {
     s.parts = m.int_list("parts");
@@ -38,6 +38,7 @@ ContactSide read_side(const yaml::Map& m, const Model& model) {
   if (m.has("node_set") || m.has("nodes")) s.nodes = scenario_nodes(m, model, false);
   if (m.has("thickness")) s.thickness = m.positive("thickness");
   s.stiffness_scale = m.has("scale") ? m.positive("scale") : 1.0;
+  s.one_sided_shells = m.boolean("one_sided", false);
   if (s.parts.empty() && s.segment_sets.empty() && s.nodes.empty())
     m.error("expected 'parts', 'segment_set', 'node_set' or 'nodes'");
   return s;

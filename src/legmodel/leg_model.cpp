@@ -1,8 +1,8 @@
 #include "legmodel/leg_model.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "anatomy/params.hpp"
 #include "core/constants.hpp"
@@ -61,10 +61,12 @@ void define_materials(Model& m, const LegHandles& h, const anatomy::AnatomyParam
     mat.id = h.map.part_id.at(ap_part.name);
     mat.name = ap_part.name;
     const auto props = ap.parts.find(ap_part.name);
-    mat.density = props != ap.parts.end() && props->second.density > 0 ? props->second.density : 1000.0;
+    mat.density =
+        props != ap.parts.end() && props->second.density > 0 ? props->second.density : 1000.0;
     if (ap_part.rigid) {
       mat.kind = MaterialKind::rigid;
-      mat.youngs = 1e9;  // contact stiffness of the facets (the body's mass comes from its definition)
+      mat.youngs =
+          1e9;  // contact stiffness of the facets (the body's mass comes from its definition)
       mat.poisson = 0.3;
     } else if (ap_part.name == "plantar_tissue") {
       mat.kind = MaterialKind::hysteretic_foam;
@@ -142,15 +144,18 @@ void define_forefoot(Model& m, LegHandles& h, anatomy::Side s) {
     (void)pb;
     return count ? c / count : c;
   };
-  const double k1 = d.num("forefoot_joints.stiffness_k1"), k3 = d.num("forefoot_joints.stiffness_k3");
+  const double k1 = d.num("forefoot_joints.stiffness_k1"),
+               k3 = d.num("forefoot_joints.stiffness_k3");
   std::vector<double> th, mom;
   for (int deg = -60; deg <= 60; deg += 5) {
     const double t = deg * constants::pi / 180.0;
     th.push_back(t);
     mom.push_back(k1 * t + k3 * t * t * t);
   }
-  const int curve = add_curve(m, "forefoot joint moment vs angle (placeholder, leg-model.yaml)", th, mom);
-  const double mtp = d.num("forefoot_joints.metatarsophalangeal.axis_rotation_about_z_deg") * constants::pi / 180.0;
+  const int curve =
+      add_curve(m, "forefoot joint moment vs angle (placeholder, leg-model.yaml)", th, mom);
+  const double mtp = d.num("forefoot_joints.metatarsophalangeal.axis_rotation_about_z_deg") *
+                     constants::pi / 180.0;
   // The toe axis turns 18 degrees about z from y, its medial end forward; a left leg mirrors it.
   const double side = s == anatomy::Side::left ? -1.0 : 1.0;
   struct J {
@@ -186,13 +191,15 @@ DiscreteEnd node_end(int32_t n) {
 }
 
 double distance(const Model& m, int32_t a, int32_t b) {
-  return norm(Vec3{m.nodes.x[a] - m.nodes.x[b], m.nodes.y[a] - m.nodes.y[b], m.nodes.z[a] - m.nodes.z[b]});
+  return norm(
+      Vec3{m.nodes.x[a] - m.nodes.x[b], m.nodes.y[a] - m.nodes.y[b], m.nodes.z[a] - m.nodes.z[b]});
 }
 
 void define_ligaments(Model& m, LegHandles& h) {
   const DataTree& d = h.data;
   const double pre = d.num("ligaments.pretension"), toe = d.num("ligaments.toe_strain");
-  const double unload = d.num("ligaments.unloading_scale"), hyst = d.num("ligaments.hysteresis_slope_factor");
+  const double unload = d.num("ligaments.unloading_scale"),
+               hyst = d.num("ligaments.hysteresis_slope_factor");
   const YAML::Node list = d.node("ligaments.list");
   int64_t id = next_discrete_id(m);
   for (auto it = list.begin(); it != list.end(); ++it) {
@@ -271,11 +278,12 @@ void define_muscles(Model& m, LegHandles& h) {
     const auto& si = h.set(d.str(key + ".insertion"));
     const size_t n = std::min(so.nodes.size(), si.nodes.size());
     const double share = d.num(key + ".share");
-    const double fmax = d.node("muscles.max_isometric_force_N")[std::string(mname) == "soleus" ? "soleus"
-                                                                 : std::string(mname) == "gastrocnemius_medial"
-                                                                     ? "gastrocnemius_medial"
-                                                                     : "gastrocnemius_lateral"]
-                            .as<double>();
+    const double fmax =
+        d.node("muscles.max_isometric_force_N")[std::string(mname) == "soleus" ? "soleus"
+                                                : std::string(mname) == "gastrocnemius_medial"
+                                                    ? "gastrocnemius_medial"
+                                                    : "gastrocnemius_lateral"]
+            .as<double>();
     for (size_t i = 0; i < n; ++i) {
       DiscreteElementDef e;
       e.id = id++;
@@ -284,7 +292,8 @@ void define_muscles(Model& m, LegHandles& h) {
       e.a = node_end(h.map.node_index(so.nodes[i]));
       e.b = node_end(h.map.node_index(si.nodes[i]));
       e.muscle.max_force = fmax / n;
-      e.muscle.passive = std::string(mname) == "soleus" ? PassiveMuscle::soleus : PassiveMuscle::gastrocnemius;
+      e.muscle.passive =
+          std::string(mname) == "soleus" ? PassiveMuscle::soleus : PassiveMuscle::gastrocnemius;
       e.muscle.passive_scale = share / n;
       // The Achilles tendon in series, its stiffness shared by the three muscles' fibres.
       e.muscle.tendon_stiffness = tendon / (3.0 * n);
@@ -299,10 +308,12 @@ void define_contacts(Model& m, LegHandles& h) {
   int64_t id = ids::contacts;
   for (const auto& c : m.contacts) id = std::max(id, c.id + 1);
   // Cartilage: stress vs relative penetration lambda / t, soft then bone-stiff.
-  const double ec = d.num("contacts.cartilage.modulus"), knee = d.num("contacts.cartilage.knee_ratio");
+  const double ec = d.num("contacts.cartilage.modulus"),
+               knee = d.num("contacts.cartilage.knee_ratio");
   const double bone = d.num("contacts.cartilage.bone_factor");
-  const int cart = add_curve(m, "cartilage stress vs relative penetration (leg-model.yaml)",
-                             {0.0, knee, knee + 1.0}, {0.0, ec * knee, ec * knee + bone * ec * 1.0});
+  const int cart =
+      add_curve(m, "cartilage stress vs relative penetration (leg-model.yaml)",
+                {0.0, knee, knee + 1.0}, {0.0, ec * knee, ec * knee + bone * ec * 1.0});
   const YAML::Node gaps = d.node("contacts.cartilage.gaps_mm");
   for (const auto& ss : h.mesh.segment_sets) {
     // Articular pairs come as articular_<a>_<b>_on_<a> and ..._on_<b>.
@@ -340,19 +351,35 @@ void define_contacts(Model& m, LegHandles& h) {
   std::vector<int64_t> bone_parts;
   for (const auto& p : h.mesh.parts)
     if (ends_with(p.name, "_cortical") || p.rigid)
-      if (p.bone == "talus" || p.bone == "calcaneus" || p.rigid) bone_parts.push_back(h.map.part_id.at(p.name));
+      if (p.bone == "talus" || p.bone == "calcaneus" || p.rigid)
+        bone_parts.push_back(h.map.part_id.at(p.name));
   ContactDef c;
   c.id = id++;
   c.title = "bone-flesh";
   c.two_way = false;
   for (const auto& ss : h.mesh.segment_sets)
-    if (ss.name.rfind("flesh_", 0) == 0 && ss.name.find("inner") != std::string::npos && !ss.faces.empty())
+    if (ss.name.rfind("flesh_", 0) == 0 && ss.name.find("inner") != std::string::npos &&
+        !ss.faces.empty())
       c.slave.segment_sets.push_back(seg_index(m, h.map.segment_set_id.at(ss.name)));
   c.master.parts = bone_parts;
+  c.master.one_sided_shells = true;  // the bones are closed with outward normals (anatomy)
   c.slave.thickness = c.master.thickness = 0.0;  // the flesh lies on the shells' mid-surface
-  c.law = ContactLaw::penalty;
-  c.penalty_scale = d.num("contacts.bone_flesh.zeta");
-  c.cap_factor = d.num("contacts.bone_flesh.cmax");
+  // The thesis law k = zeta K A^2 / V0 with the flesh's bulk modulus, capped at Cmax te, is kept
+  // as an option; the default is the soft constraint (LS-DYNA SOFT = 1, k from the nodal mass
+  // and the step), because the flesh here is a foam with nu = 0 (K = E / 3): the thesis law gives
+  // about 150 N/m per node and 0.75 N at the cap, and the plantar pad slid 30 mm through the
+  // calcaneus under the 193 N clamp of uva-5d (measured, level 0).
+  const std::string law = d.str("contacts.bone_flesh.law");
+  if (law == "thesis") {
+    c.law = ContactLaw::penalty;
+    c.penalty_scale = d.num("contacts.bone_flesh.zeta");
+    c.cap_factor = d.num("contacts.bone_flesh.cmax");
+  } else if (law == "soft") {
+    c.law = ContactLaw::soft;
+  } else {
+    throw InputError(fmt::format(
+        "{}: contacts.bone_flesh.law must be 'soft' or 'thesis' (got '{}')", d.file, law));
+  }
   if (!c.slave.segment_sets.empty()) m.contacts.push_back(c);
 }
 
@@ -374,7 +401,9 @@ const anatomy::NodeSet& LegHandles::set(const std::string& name) const {
   return *s;
 }
 
-int32_t LegHandles::node(const std::string& name, size_t k) const { return map.node_index(set(name).nodes.at(k)); }
+int32_t LegHandles::node(const std::string& name, size_t k) const {
+  return map.node_index(set(name).nodes.at(k));
+}
 
 Vec3 LegHandles::centroid(const std::string& name) const {
   const auto& s = set(name);

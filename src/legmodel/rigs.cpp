@@ -1,8 +1,8 @@
 #include "legmodel/rigs.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <fstream>
 #include <sstream>
 
@@ -25,7 +25,9 @@ struct Box3 {
   Vec3 centre() const { return 0.5 * (lo + hi); }
 };
 
-Vec3 pos(const Model& m, int32_t i) { return {m.nodes.x[i], m.nodes.y[i], m.nodes.z[i]}; }
+Vec3 pos(const Model& m, int32_t i) {
+  return {m.nodes.x[i], m.nodes.y[i], m.nodes.z[i]};
+}
 
 std::vector<int32_t> part_nodes(const Model& m, int64_t part) {
   std::vector<uint8_t> mark(m.nodes.size(), 0);
@@ -70,7 +72,9 @@ int64_t next_discrete_id(const Model& m) {
 struct Block {
   int nx, ny, nz;
   std::vector<int32_t> nodes;
-  int32_t at(int i, int j, int k) const { return nodes[(static_cast<size_t>(k) * (ny + 1) + j) * (nx + 1) + i]; }
+  int32_t at(int i, int j, int k) const {
+    return nodes[(static_cast<size_t>(k) * (ny + 1) + j) * (nx + 1) + i];
+  }
   std::vector<int32_t> layer(int k) const {
     std::vector<int32_t> out;
     for (int j = 0; j <= ny; ++j)
@@ -93,9 +97,9 @@ Block add_block(Model& m, int64_t part, Vec3 o, Vec3 sz, int nx, int ny, int nz)
       for (int i = 0; i < nx; ++i) {
         m.hexes.id.push_back(eid++);
         m.hexes.part_id.push_back(part);
-        m.hexes.nodes.push_back({b.at(i, j, k), b.at(i + 1, j, k), b.at(i + 1, j + 1, k), b.at(i, j + 1, k),
-                                 b.at(i, j, k + 1), b.at(i + 1, j, k + 1), b.at(i + 1, j + 1, k + 1),
-                                 b.at(i, j + 1, k + 1)});
+        m.hexes.nodes.push_back({b.at(i, j, k), b.at(i + 1, j, k), b.at(i + 1, j + 1, k),
+                                 b.at(i, j + 1, k), b.at(i, j, k + 1), b.at(i + 1, j, k + 1),
+                                 b.at(i + 1, j + 1, k + 1), b.at(i, j + 1, k + 1)});
       }
   m.index_nodes();
   return b;
@@ -127,12 +131,16 @@ Material foam_material(const DataTree& rig, Model& m) {
   f.foam_loading_curve = add_curve(m, "foam pad stress vs strain (rigs.yaml, placeholder)", x, y);
   f.youngs = y[1] / x[1];
   f.poisson = 0.0;
-  f.foam_unloading_scale = 0.2;
+  f.foam_unloading_scale = rig.num("uva.foam_unloading_scale");
+  // The hysteresis slope must be at least the steepest loading slope (or loading would lag the
+  // curve); much more only shrinks the stable step of the very light pads.
+  f.hysteresis_slope =
+      rig.num("uva.foam_hysteresis_slope_factor") * m.curves[f.foam_loading_curve].max_slope();
   return f;
 }
 
-RigidBodyDef plate_body(const Model& m, int64_t id, const std::string& name, const std::vector<int32_t>& nodes,
-                        double mass) {
+RigidBodyDef plate_body(const Model& m, int64_t id, const std::string& name,
+                        const std::vector<int32_t>& nodes, double mass) {
   RigidBodyDef b;
   b.id = id;
   b.name = name;
@@ -157,7 +165,9 @@ ContactDef part_contact(int64_t id, const std::string& title, std::vector<int64_
   c.two_way = true;
   c.slave.parts = std::move(slave);
   c.master.parts = std::move(master);
-  c.law = ContactLaw::penalty;
+  // The soft constraint (LS-DYNA SOFT = 1): the pads and the flesh are far softer than what they
+  // meet, and K A^2 / V from a foam's modulus would let the leg sink into them.
+  c.law = ContactLaw::soft;
   c.static_friction = c.dynamic_friction = friction;
   return c;
 }
@@ -204,7 +214,8 @@ int64_t femur_clamp(Model& m, LegHandles& leg, Vec3& stump_centre, Vec3& axis) {
 }
 
 double table_value(const YAML::Node& t, const char* key, const std::string& test) {
-  if (!t[key]) throw InputError(fmt::format("UVa test {}: missing '{}' in uva-tests.yaml", test, key));
+  if (!t[key])
+    throw InputError(fmt::format("UVa test {}: missing '{}' in uva-tests.yaml", test, key));
   return t[key].as<double>();
 }
 
@@ -230,18 +241,24 @@ void add_leg_sensors(Model& m, LegHandles& leg, anatomy::Side side) {
       zmin = std::min(zmin, m.nodes.z[n]);
       zmax = std::max(zmax, m.nodes.z[n]);
     }
-    if (zmin <= lc.point.z + 1e-9 && zmax > lc.point.z - 1e-9 && zmin < lc.point.z + 1e-3) lc.elements.push_back(m.shells.id[e]);
+    if (zmin <= lc.point.z + 1e-9 && zmax > lc.point.z - 1e-9 && zmin < lc.point.z + 1e-3)
+      lc.elements.push_back(m.shells.id[e]);
   }
   (void)plane;
   m.sensors.sensors.push_back(lc);
   // The positive side of the plane (distal) acts on the proximal side: Fz > 0 in tension, so the
   // axial compression the UVa data report is -Fz.
-  derived(m, "tibia_Fx", "N", "tibia load cell, anterior shear (x anterior)", {{"s_tibia_Fx", 1.0}}, 600);
-  derived(m, "tibia_Fy", "N", "tibia load cell, lateral shear (y right)", {{"s_tibia_Fy", 1.0}}, 600);
-  derived(m, "tibia_Fz", "N", "tibia load cell, axial force, compression positive (as the UVa data)",
+  derived(m, "tibia_Fx", "N", "tibia load cell, anterior shear (x anterior)", {{"s_tibia_Fx", 1.0}},
+          600);
+  derived(m, "tibia_Fy", "N", "tibia load cell, lateral shear (y right)", {{"s_tibia_Fy", 1.0}},
+          600);
+  derived(m, "tibia_Fz", "N",
+          "tibia load cell, axial force, compression positive (as the UVa data)",
           {{"s_tibia_Fz", -1.0}}, 600);
-  derived(m, "tibia_Mx", "N m", "tibia load cell, moment about x (anterior)", {{"s_tibia_Mx", 1.0}}, 600);
-  derived(m, "tibia_My", "N m", "tibia load cell, moment about y (right)", {{"s_tibia_My", 1.0}}, 600);
+  derived(m, "tibia_Mx", "N m", "tibia load cell, moment about x (anterior)", {{"s_tibia_Mx", 1.0}},
+          600);
+  derived(m, "tibia_My", "N m", "tibia load cell, moment about y (right)", {{"s_tibia_My", 1.0}},
+          600);
 
   // Accelerometers: the tibia cube (a frame of three tibia nodes: origin, x towards anterior,
   // y towards the right) and the foot cube on the tarsal body.
@@ -250,14 +267,16 @@ void add_leg_sensors(Model& m, LegHandles& leg, anatomy::Side side) {
   at.kind = SensorKind::accelerometer;
   at.name = "s_tibia_acc";
   at.cfc = 1000;
-  at.a.nodes = {leg.map.node_index(tc.nodes[0]), leg.map.node_index(tc.nodes[1]), leg.map.node_index(tc.nodes[2])};
+  at.a.nodes = {leg.map.node_index(tc.nodes[0]), leg.map.node_index(tc.nodes[1]),
+                leg.map.node_index(tc.nodes[2])};
   m.sensors.sensors.push_back(at);
   SensorDef af;
   af.kind = SensorKind::accelerometer;
   af.name = "s_foot_acc";
   af.cfc = 1000;
   af.a.body = leg.body_id.at("tarsals");
-  af.offset = leg.centroid("sensor_foot_cube") - leg.body_cg("tarsals");  // body frame = global at t = 0
+  af.offset =
+      leg.centroid("sensor_foot_cube") - leg.body_cg("tarsals");  // body frame = global at t = 0
   m.sensors.sensors.push_back(af);
   for (const char* ax : {"x", "y", "z"}) {
     derived(m, fmt::format("tibia_acc_{}", ax), "m/s^2", "tibia cube, its own moving frame",
@@ -283,13 +302,15 @@ void add_leg_sensors(Model& m, LegHandles& leg, anatomy::Side side) {
   // sole of a right foot medially (inversion); about +z turns its toes laterally (external).
   derived(m, "ankle_dorsiflexion", "rad", "dorsiflexion positive", {{"s_ankle_about_y", 1.0}}, 180);
   derived(m, "ankle_eversion", "rad", "eversion positive", {{"s_ankle_about_x", -lr}}, 180);
-  derived(m, "ankle_internal_rotation", "rad", "internal rotation positive", {{"s_ankle_about_z", -lr}}, 180);
+  derived(m, "ankle_internal_rotation", "rad", "internal rotation positive",
+          {{"s_ankle_about_z", -lr}}, 180);
   // Achilles force: the sum of the calf muscles' forces (tension positive).
   std::vector<std::pair<std::string, double>> terms;
   for (int64_t id : leg.achilles_elements)
     for (const auto& e : m.discrete.elements)
       if (e.id == id) terms.emplace_back(e.channel_name() + "_force", 1.0);
-  derived(m, "achilles_F", "N", "Achilles tendon tension, sum of soleus and gastrocnemius", terms, 600);
+  derived(m, "achilles_F", "N", "Achilles tendon tension, sum of soleus and gastrocnemius", terms,
+          600);
 }
 
 void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
@@ -314,7 +335,8 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   add_part(m, foot_foam, "footplate_foam", foam);
   const Vec3 fo{foot.lo.x - 0.02, foot.lo.y - 0.02, foot.hi.z + gap};
   const Vec3 fs{foot.size().x + 0.04, foot.size().y + 0.04, pad};
-  const int layers = std::max(1, static_cast<int>(std::lround(pad / rig.num("uva.foot_foam_layer"))));
+  const int layers =
+      std::max(1, static_cast<int>(std::lround(pad / rig.num("uva.foot_foam_layer"))));
   const Block fb = add_block(m, foot_foam, fo, fs, std::max(2, static_cast<int>(fs.x / h)),
                              std::max(2, static_cast<int>(fs.y / h)), 2 * layers);
   // The inverted/everted footplate: the pad turned about the x axis through the sole's centre.
@@ -335,7 +357,8 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   }
   m.index_nodes();
   const std::vector<int32_t> plate_nodes = fb.layer(fb.nz);
-  RigidBodyDef plate = plate_body(m, ids::bodies + 1, "footplate", plate_nodes, rig.num("uva.footplate_mass"));
+  RigidBodyDef plate =
+      plate_body(m, ids::bodies + 1, "footplate", plate_nodes, rig.num("uva.footplate_mass"));
   m.rigid.bodies.push_back(plate);
   JointDef fj;
   fj.id = 100;
@@ -347,7 +370,8 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   fj.axis = normal;
   // Clamping: the test's initial footplate force, ramped over 60 % of the clamping time, then
   // the pulse as the plate's velocity towards the knee.
-  const int ramp = add_curve(m, "clamping force ramp", {0.0, 0.6 * tc, tc + ti + 1.0}, {0.0, 1.0, 1.0});
+  const int ramp =
+      add_curve(m, "clamping force ramp", {0.0, 0.6 * tc, tc + ti + 1.0}, {0.0, 1.0, 1.0});
   NodalLoad l;
   l.nodes = plate_nodes;
   l.direction = -normal;
@@ -357,7 +381,9 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   Curve pulse;
   if (!opt.pulse_file.empty()) {
     std::ifstream f(opt.pulse_file);
-    if (!f) throw InputError(SourceLocation{opt.pulse_file, 0, 0}, "cannot open the footplate pulse file");
+    if (!f)
+      throw InputError(SourceLocation{opt.pulse_file, 0, 0},
+                       "cannot open the footplate pulse file");
     std::string line;
     int ln = 0;
     pulse.x.push_back(0);
@@ -369,7 +395,8 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
       std::istringstream ss(line);
       double tt, vv;
       if (!(ss >> tt >> vv))
-        throw InputError(SourceLocation{opt.pulse_file, ln, 1}, "expected two numbers: time (s) and velocity (m/s)");
+        throw InputError(SourceLocation{opt.pulse_file, ln, 1},
+                         "expected two numbers: time (s) and velocity (m/s)");
       pulse.x.push_back(tc + tt);
       pulse.y.push_back(vv);
     }
@@ -382,7 +409,9 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   jm.dof = 2;
   jm.kind = JointMotionKind::velocity;
   jm.curve = pc;
-  jm.scale = -1.0;  // towards the knee
+  // The joint coordinate is body B (ground) relative to body A (the plate), along the axis: the
+  // plate moving towards the knee (-normal) is ground moving along +normal in the plate's frame.
+  jm.scale = 1.0;
   jm.birth = tc;
   fj.motions.push_back(jm);
   m.rigid.joints.push_back(fj);
@@ -401,7 +430,8 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   const Vec3 ks{kb.size().x + 0.02, kb.size().y + 0.02, tk};
   const Block kbk = add_block(m, knee_foam, ko, ks, std::max(2, static_cast<int>(ks.x / h)),
                               std::max(2, static_cast<int>(ks.y / h)), 3);
-  RigidBodyDef kp = plate_body(m, ids::bodies + 2, "kneeplate", kbk.layer(0), rig.num("uva.kneeplate_mass"));
+  RigidBodyDef kp =
+      plate_body(m, ids::bodies + 2, "kneeplate", kbk.layer(0), rig.num("uva.kneeplate_mass"));
   m.rigid.bodies.push_back(kp);
   JointDef kj;
   kj.id = 101;
@@ -452,8 +482,11 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
 
   // Contacts: skin on the foot foam and the femur on the knee foam, friction 0.7 (thesis).
   const double mu = rig.num("uva.friction_skin_foam");
-  m.contacts.push_back(part_contact(next_contact_id(m), "foot_foam", {leg.map.part_id.at("plantar_tissue")}, {foot_foam}, mu));
-  m.contacts.push_back(part_contact(next_contact_id(m), "knee_foam", {leg.map.part_id.at("femur_cortical")}, {knee_foam}, mu));
+  const int64_t foot_contact = next_contact_id(m);
+  m.contacts.push_back(part_contact(foot_contact, "foot_foam",
+                                    {leg.map.part_id.at("plantar_tissue")}, {foot_foam}, mu));
+  m.contacts.push_back(part_contact(next_contact_id(m), "knee_foam",
+                                    {leg.map.part_id.at("femur_cortical")}, {knee_foam}, mu));
 
   add_leg_sensors(m, leg, leg_side(leg));
   // Plate and bolt channels (thesis Table D.2).
@@ -462,7 +495,9 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   fk.a.body = plate.id;
   for (Quantity q : {Quantity::acceleration, Quantity::velocity, Quantity::displacement}) {
     fk.quantity = q;
-    fk.name = q == Quantity::acceleration ? "s_fp_acc" : q == Quantity::velocity ? "s_fp_vel" : "s_fp_disp";
+    fk.name = q == Quantity::acceleration ? "s_fp_acc"
+              : q == Quantity::velocity   ? "s_fp_vel"
+                                          : "s_fp_disp";
     fk.cfc = q == Quantity::acceleration ? 180 : 0;
     m.sensors.sensors.push_back(fk);
   }
@@ -475,20 +510,36 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
     derived(m, names[q], units[q], "footplate, towards the knee positive (along -z)",
             {{std::string(sensors[q]) + "_" + comp, -1.0}}, q == 0 ? 180 : 0);
   }
-  derived(m, "femur_bolt_F", "N", "femur load bolt spring, tension positive", {{"femur_bolt_force", 1.0}}, 600);
-  // Plate load cells: the reactions of the plates' joints (the cells sit behind the plates).
-  for (const char* c : {"Fx", "Fy", "Fz", "Mx", "My"})
+  derived(m, "femur_bolt_F", "N", "femur load bolt spring, tension positive",
+          {{"femur_bolt_force", 1.0}}, 600);
+  // Footplate load cell: the force the pad puts on the foot (compression positive along the plate
+  // normal, as the test's initial footplate force), so that neither the clamping load nor the
+  // plate's own inertia under the pulse enters it; shear and moments from the plate joint, whose
+  // transverse and rotational constraints carry them in every phase.
+  {
+    std::vector<std::pair<std::string, double>> fz;
+    for (int k = 0; k < 3; ++k) {
+      const double nk = normal[k];
+      if (nk != 0) fz.emplace_back(fmt::format("contact{}_slave_F{}", foot_contact, "xyz"[k]), -nk);
+    }
+    derived(m, "footplate_Fz", "N", "force of the footplate pad on the foot, compression positive",
+            fz, 600);
+  }
+  for (const char* c : {"Fx", "Fy", "Mx", "My"})
     derived(m, std::string("footplate_") + c, c[0] == 'F' ? "N" : "N m",
-            "footplate joint reaction (load cell behind the plate), global axes", {{std::string("joint100_") + c, 1.0}},
-            600);
+            "footplate joint reaction (load cell behind the plate), global axes",
+            {{std::string("joint100_") + c, 1.0}}, 600);
   for (const char* c : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"})
     derived(m, std::string("kneeplate_") + c, c[0] == 'F' ? "N" : "N m",
-            "knee plate joint reaction (its load cell), global axes", {{std::string("joint101_") + c, 1.0}}, 600);
-  m.title = fmt::format("UVa axial impact, test {}{}", opt.test,
-                        rot != 0 ? fmt::format(", footplate turned {:.0f} deg", opt.plate_rotation_deg) : "");
+            "knee plate joint reaction (its load cell), global axes",
+            {{std::string("joint101_") + c, 1.0}}, 600);
+  m.title = fmt::format(
+      "UVa axial impact, test {}{}", opt.test,
+      rot != 0 ? fmt::format(", footplate turned {:.0f} deg", opt.plate_rotation_deg) : "");
   m.controls.end_time = tc + ti;
-  m.controls.mass_damping = 300.0;  // quasi-static clamping; switched off by the curve below
-  m.controls.mass_damping_curve = add_curve(m, "clamping damping", {0.0, 0.9 * tc, tc, tc + ti + 1}, {1.0, 1.0, 0.0, 0.0});
+  m.controls.mass_damping = rig.num("uva.clamping_damping");  // switched off by the curve below
+  m.controls.mass_damping_curve =
+      add_curve(m, "clamping damping", {0.0, 0.9 * tc, tc, tc + ti + 1}, {1.0, 1.0, 0.0, 0.0});
   m.output.history_interval = 2e-5;
   m.output.field_interval = (tc + ti) / 20;
 }
@@ -529,9 +580,11 @@ void build_trl(Model& m, LegHandles& leg, const TrlOptions& opt) {
     dir = {0, 0, -1};
     cyl_axis = {0, 1, 0};
   } else {
-    const bool lateral_plus_y = (opt.impact == "lateral") == (leg_side(leg) == anatomy::Side::right);
+    const bool lateral_plus_y =
+        (opt.impact == "lateral") == (leg_side(leg) == anatomy::Side::right);
     const double zmid = 0.5 * (foot.hi.z + leg.centroid("landmark_talar_dome_apex").z);
-    centre = {0.5 * (foot.lo.x + foot.hi.x) - 0.02, lateral_plus_y ? foot.hi.y + r + gap : foot.lo.y - r - gap, zmid};
+    centre = {0.5 * (foot.lo.x + foot.hi.x) - 0.02,
+              lateral_plus_y ? foot.hi.y + r + gap : foot.lo.y - r - gap, zmid};
     dir = {0, lateral_plus_y ? -1.0 : 1.0, 0};
     cyl_axis = {1, 0, 0};
   }
@@ -544,7 +597,8 @@ void build_trl(Model& m, LegHandles& leg, const TrlOptions& opt) {
   for (int j = 0; j <= nl; ++j)
     for (int i = 0; i < na; ++i) {
       const double a = 2 * constants::pi * i / na;
-      const Vec3 p = centre + cyl_axis * (len * (j / double(nl) - 0.5)) + (u * std::cos(a) + w * std::sin(a)) * r;
+      const Vec3 p = centre + cyl_axis * (len * (j / double(nl) - 0.5)) +
+                     (u * std::cos(a) + w * std::sin(a)) * r;
       m.nodes.add(nid0 + static_cast<int64_t>(j * na + i), p.x, p.y, p.z);
     }
   m.index_nodes();
@@ -572,10 +626,11 @@ void build_trl(Model& m, LegHandles& leg, const TrlOptions& opt) {
   b.given_velocity = true;
   b.velocity = dir * opt.speed;
   m.rigid.bodies.push_back(b);
-  m.contacts.push_back(part_contact(next_contact_id(m), "impactor",
-                                    {leg.map.part_id.at("plantar_tissue"), leg.map.part_id.at("tarsals_rigid"),
-                                     leg.map.part_id.at("metatarsals_rigid"), leg.map.part_id.at("phalanges_rigid")},
-                                    {imp}, 0.3));
+  m.contacts.push_back(
+      part_contact(next_contact_id(m), "impactor",
+                   {leg.map.part_id.at("plantar_tissue"), leg.map.part_id.at("tarsals_rigid"),
+                    leg.map.part_id.at("metatarsals_rigid"), leg.map.part_id.at("phalanges_rigid")},
+                   {imp}, 0.3));
   // The PTFE-covered block the foot rests on: nearly rigid (E = 400 MPa against soft tissue of
   // 0.9 MPa) and low friction, as a stationary wall under the heel; for side impacts on the side
   // opposite the impactor.
@@ -601,7 +656,8 @@ void build_trl(Model& m, LegHandles& leg, const TrlOptions& opt) {
   m.sensors.sensors.push_back(pk);
   const char* comp = std::abs(dir.z) > 0.5 ? "az" : "ay";
   const double sgn = -(std::abs(dir.z) > 0.5 ? dir.z : dir.y);  // deceleration positive
-  derived(m, "pendulum_acc", "m/s^2", "impactor deceleration along its travel, positive when slowed",
+  derived(m, "pendulum_acc", "m/s^2",
+          "impactor deceleration along its travel, positive when slowed",
           {{std::string("s_pendulum_") + comp, sgn}}, 1000);
   m.title = fmt::format("TRL pendulum, {} impact at {:g} m/s", opt.impact, opt.speed);
   m.controls.end_time = dur;

@@ -261,6 +261,61 @@ TEST(ContactMechanics, FastNodeDoesNotPassThroughAThinShell) {
   EXPECT_GT(mean_velocity(s.state(), block).z, 0.0) << "the block must bounce back";
 }
 
+// A one-sided shell surface (a bone's cortex, outward normal) holds a mesh built on its
+// mid-surface even when round-off puts the mesh's nodes a hair behind it: a block starting 1e-12 m
+// inside the plate and moving into it is pushed back out. A two-sided surface takes the nodes'
+// side from where it first sees them, so the same block's bottom passes through (the leg's flesh
+// slid 30 mm through the calcaneus that way).
+TEST(ContactMechanics, OneSidedShellsHoldNodesStartingOnTheSurface) {
+  auto run = [](bool one_sided) {
+    Model m;
+    add_material(m, 1, 2e11, 0.3, 7850);
+    add_material(m, 2, 1e7, 0.3, 1000);
+    add_part(m, 1, 1, SectionKind::shell, 1e-3);
+    add_part(m, 2, 2);
+    const int32_t first = static_cast<int32_t>(m.nodes.size());
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 4; ++i)
+        m.nodes.add(1000 + j * 5 + i, -0.01 + 0.005 * i, -0.01 + 0.005 * j, 0.0);
+    m.index_nodes();
+    std::vector<int32_t> plate;
+    for (int k = 0; k < 25; ++k) plate.push_back(first + k);
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i) {
+        m.shells.id.push_back(100 + j * 4 + i);
+        m.shells.part_id.push_back(1);
+        const int32_t a = first + j * 5 + i;
+        m.shells.nodes.push_back({a, a + 1, a + 6, a + 5});  // normal +z
+        m.shells.thickness.push_back({0, 0, 0, 0});
+      }
+    fix_nodes(m, plate);
+    add_box(m, 2, {-0.004, -0.004, -1e-12}, {0.008, 0.008, 0.004}, 2, 2, 1);
+    InitialVelocity iv;
+    iv.nodes = part_nodes(m, 2);
+    iv.velocity = {0, 0, -1.0};
+    m.initial_velocities.push_back(iv);
+    ContactDef c = contact_between(1, 2, 1, false);
+    c.slave.thickness = c.master.thickness = 0.0;  // the block lies on the mid-surface
+    c.master.one_sided_shells = one_sided;
+    m.contacts.push_back(c);
+    m.controls.end_time = 1;
+    m.finalize();
+    Solver s(m);
+    const auto block = part_nodes(m, 2);
+    double zmin = 1;
+    while (s.state().time < 5e-3) {
+      s.cycle();
+      for (int32_t i : block) zmin = std::min(zmin, s.state().z[i]);
+    }
+    return std::make_pair(zmin, mean_velocity(s.state(), block).z);
+  };
+  const auto [z1, v1] = run(true);
+  EXPECT_GT(z1, -1e-3) << "the block must be stopped within a millimetre";
+  EXPECT_GT(v1, 0.0) << "and pushed back out";
+  // Two-sided: the bottom layer passes through (its top layer, coming from above, is then caught).
+  EXPECT_LT(run(false).first, -3e-3) << "the reason for the option";
+}
+
 // Two-way contact is symmetric: the resultants on the two sides are equal and opposite at every
 // cycle (Newton's third law), also with friction in an oblique impact.
 TEST(ContactMechanics, TwoWayContactGivesEqualAndOppositeResultants) {

@@ -153,3 +153,54 @@ TEST(FoamSolid, CrushedToFivePercentKeepsRunning) {
   EXPECT_LT(vmin, 0.1);
   EXPECT_LT(smin, -0.15e6);
 }
+
+// The warm-started eigen-decomposition the foams use every cycle: from a basis a few degrees off
+// the true principal axes it reaches the eigenpairs of the cold Jacobi solver (Golub & Van Loan
+// 8.5) to round-off, keeps the columns in the order of the starting basis, and stays orthonormal.
+TEST(FoamEigen, WarmStartConvergesAndKeepsTheDirectionOrder) {
+  // A = R diag(0.3, 1.0, 2.5) R^T with R a rotation about an oblique axis.
+  const double lam[3] = {0.3, 1.0, 2.5};
+  const double ax[3] = {1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0)};
+  auto rot = [&](double ang, double r[3][3]) {
+    const double c = std::cos(ang), s = std::sin(ang), t = 1 - c;
+    const double x = ax[0], y = ax[1], z = ax[2];
+    const double m[3][3] = {{t * x * x + c, t * x * y - s * z, t * x * z + s * y},
+                            {t * x * y + s * z, t * y * y + c, t * y * z - s * x},
+                            {t * x * z - s * y, t * y * z + s * x, t * z * z + c}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r[i][j] = m[i][j];
+  };
+  double r[3][3], a[3][3] = {};
+  rot(0.7, r);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) a[i][j] += r[i][k] * lam[k] * r[j][k];
+  double v[3][3];
+  rot(0.7 + 0.08, v);  // start 4.6 degrees off
+  double w[3];
+  symmetric_eigen3_from(a, w, v);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(w[k], lam[k], 1e-12) << k;  // column k still belongs to eigenvalue k
+    for (int i = 0; i < 3; ++i) {
+      double av = 0;
+      for (int j = 0; j < 3; ++j) av += a[i][j] * v[j][k];
+      EXPECT_NEAR(av, w[k] * v[i][k], 1e-11);
+    }
+    for (int l = 0; l < 3; ++l) {
+      double dot = 0;
+      for (int i = 0; i < 3; ++i) dot += v[i][k] * v[i][l];
+      EXPECT_NEAR(dot, k == l ? 1.0 : 0.0, 1e-13);
+    }
+  }
+  // Repeated eigenvalues (an undeformed foam, B = I): the starting basis is already a solution
+  // and is kept as it is.
+  const double id[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  double v2[3][3];
+  rot(0.3, v2);
+  double v2c[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) v2c[i][j] = v2[i][j];
+  symmetric_eigen3_from(id, w, v2);
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(v2[i][j], v2c[i][j]);
+}
