@@ -1,7 +1,8 @@
 // Shell layer benchmarks (issue 3): the whole shell force loop per element and cycle on about
 // 50,000 Belytschko-Tsay shells with 5 through-thickness points, elastic and plastically
 // yielding; the plane-stress J2 update alone per integration point, yielding and elastic.
-// Run with OMP_NUM_THREADS=1 and 2 (or the thread argument) for the figures in the issue.
+// The force loop includes the assembly (the fixed-order gather of the element slots into nodal
+// forces, as the shell component does it). The thread argument sets the OpenMP threads.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -19,6 +20,8 @@ namespace {
 
 struct ShellSetup {
   std::vector<double> x, y, z, vx, vy, vz, wx, wy, wz, slots;
+  std::vector<double> fx, fy, fz, mx, my, mz;  // assembled nodal forces and moments
+  std::vector<int64_t> start, slot;            // node -> element corner slots (CSR)
   ShellBlock b;
   Material mat;
 };
@@ -59,6 +62,16 @@ ShellSetup make_plate(bool plastic) {
   s.mat.yield_stress = 1e6;  // plastic: every point yields from the first cycles on
   s.mat.tangent_modulus = 1e9;
   s.slots.assign(24 * s.b.size(), 0.0);
+  // The shell component's assembly: each node sums its element corners in a fixed order.
+  const size_t nn = s.x.size();
+  for (auto* f : {&s.fx, &s.fy, &s.fz, &s.mx, &s.my, &s.mz}) f->assign(nn, 0.0);
+  s.start.assign(nn + 1, 0);
+  for (int32_t q : s.b.conn) ++s.start[q + 1];
+  for (size_t i = 0; i < nn; ++i) s.start[i + 1] += s.start[i];
+  s.slot.assign(s.start.back(), 0);
+  std::vector<int64_t> fill(s.start.begin(), s.start.end() - 1);
+  for (size_t c = 0; c < s.b.conn.size(); ++c)
+    s.slot[fill[s.b.conn[c]]++] = static_cast<int64_t>(c);
   return s;
 }
 
@@ -71,10 +84,23 @@ void shell_loop(benchmark::State& state, bool plastic) {
   ShellKernelArgs a{s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
                     s.wx.data(), s.wy.data(), s.wz.data(), 1e-7,        1e-7};
   const size_t n = s.b.size(), chunk = 256, nchunks = (n + chunk - 1) / chunk;
+  const size_t nn = s.x.size();
   for (auto _ : state) {
 #pragma omp parallel for schedule(static)
     for (size_t c = 0; c < nchunks; ++c)
       shell_forces(s.b, sm, a, c * chunk, std::min(n, (c + 1) * chunk), s.slots.data());
+#pragma omp parallel for schedule(static)
+    for (size_t i = 0; i < nn; ++i) {
+      double g[6] = {0, 0, 0, 0, 0, 0};
+      for (int64_t q = s.start[i]; q < s.start[i + 1]; ++q)
+        for (int c = 0; c < 6; ++c) g[c] += s.slots[6 * s.slot[q] + c];
+      s.fx[i] = g[0];
+      s.fy[i] = g[1];
+      s.fz[i] = g[2];
+      s.mx[i] = g[3];
+      s.my[i] = g[4];
+      s.mz[i] = g[5];
+    }
     benchmark::ClobberMemory();
   }
   state.counters["ns_per_element"] =
@@ -89,6 +115,9 @@ void BM_ShellForceLoopPlastic(benchmark::State& state) {
   shell_loop(state, true);
 }
 
+// The material update as the shell kernel calls it: elastic predictor and return of groups of
+// vectors of kLanes points (stress, plastic strain and strain increment stored as structure of
+// arrays).
 void j2_update(benchmark::State& state, bool yielding) {
   Material mat;
   mat.youngs = 200e9;
@@ -97,7 +126,11 @@ void j2_update(benchmark::State& state, bool yielding) {
   mat.tangent_modulus = 1e9;
   PlaneStressJ2 law(mat, nullptr);
   const size_t n = 50000;
-  std::vector<double> s(3 * n), ep(n, 0.0), de(3 * n);
+  std::vector<double> s[3], de[3], ep(n, 0.0);
+  for (int c = 0; c < 3; ++c) {
+    s[c].resize(n);
+    de[c].resize(n);
+  }
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (size_t i = 0; i < n; ++i) {
@@ -106,18 +139,38 @@ void j2_update(benchmark::State& state, bool yielding) {
     const double q = von_mises_plane(dir);
     const double scale = (yielding ? 300e6 : 100e6) / q;
     for (int c = 0; c < 3; ++c) {
-      s[3 * i + c] = dir[c] * scale;
-      de[3 * i + c] = (yielding ? 1e-4 : 1e-9) * dir[c] * (c == 1 ? -0.3 : 1.0);
+      s[c][i] = dir[c] * scale;
+      de[c][i] = (yielding ? 1e-4 : 1e-9) * dir[c] * (c == 1 ? -0.3 : 1.0);
     }
   }
+  // Groups of five vectors, as a shell kernel batch passes its five through-thickness points.
+  constexpr int kGroup = 5;
+  static_assert(50000 % (kGroup * kLanes) == 0);
+  vd ones[kGroup];
+  for (vd& o : ones) o = splat(1.0);
   for (auto _ : state) {
-    for (size_t i = 0; i < n; ++i) {
-      double* si = &s[3 * i];
-      law.elastic(&de[3 * i], si);
-      law.return_map(si, ep[i]);
-      if (!yielding) {  // hold the elastic state in place: undo the increment
-        const double back[3] = {-de[3 * i], -de[3 * i + 1], -de[3 * i + 2]};
-        law.elastic(back, si);
+    for (size_t i = 0; i < n; i += kGroup * kLanes) {
+      vd v[kGroup][3], d[kGroup][3], e[kGroup];
+      for (int j = 0; j < kGroup; ++j) {
+        for (int l = 0; l < kLanes; ++l) {
+          const size_t q = i + kLanes * j + l;
+          for (int c = 0; c < 3; ++c) {
+            v[j][c][l] = s[c][q];
+            d[j][c][l] = de[c][q];
+          }
+          e[j][l] = ep[q];
+        }
+        law.elastic(d[j][0], d[j][1], d[j][2], v[j][0], v[j][1], v[j][2]);
+      }
+      law.return_group(kGroup, &v[0][0], 3, e, ones);
+      for (int j = 0; j < kGroup; ++j) {
+        if (!yielding)  // hold the elastic state in place: undo the increment
+          law.elastic(-d[j][0], -d[j][1], -d[j][2], v[j][0], v[j][1], v[j][2]);
+        for (int l = 0; l < kLanes; ++l) {
+          const size_t q = i + kLanes * j + l;
+          for (int c = 0; c < 3; ++c) s[c][q] = v[j][c][l];
+          ep[q] = e[j][l];
+        }
       }
     }
     benchmark::ClobberMemory();

@@ -57,13 +57,29 @@ class ShellComponent : public Component {
   void forces(const Model& m, State& s) override {
     ShellKernelArgs a{s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(), s.vz.data(),
                       s.wx.data(), s.wy.data(), s.wz.data(), s.dt_prev,   s.dt_prev2};
+    // The element work sums per chunk in the parallel loop, then over the chunks in order: the
+    // same bits for any thread count.
+    double di = 0, dh = 0;
     for (size_t bi = 0; bi < s.shell_blocks.size(); ++bi) {
       ShellBlock& b = s.shell_blocks[bi];
       const size_t n = b.size(), nchunks = (n + kShellChunk - 1) / kShellChunk;
+      chunk_work_.assign(2 * nchunks, 0.0);
 #pragma omp parallel for schedule(static) if (nchunks > 1)
-      for (size_t c = 0; c < nchunks; ++c)
-        shell_forces(b, materials_[bi], a, c * kShellChunk, std::min(n, (c + 1) * kShellChunk),
-                     s.shell_force.data());
+      for (size_t c = 0; c < nchunks; ++c) {
+        const size_t e0 = c * kShellChunk, e1 = std::min(n, (c + 1) * kShellChunk);
+        shell_forces(b, materials_[bi], a, e0, e1, s.shell_force.data());
+        double wi = 0, wh = 0;
+        for (size_t e = e0; e < e1; ++e) {
+          wi += b.d_internal[e];
+          wh += b.d_hourglass[e];
+        }
+        chunk_work_[2 * c] = wi;
+        chunk_work_[2 * c + 1] = wh;
+      }
+      for (size_t c = 0; c < nchunks; ++c) {
+        di += chunk_work_[2 * c];
+        dh += chunk_work_[2 * c + 1];
+      }
     }
     scale_masses(m, s);
     // Gather in fixed (block, element, node) order per node: the same bits for any thread count.
@@ -84,12 +100,6 @@ class ShellComponent : public Component {
       s.my[i] -= g[4];
       s.mz[i] -= g[5];
     }
-    double di = 0, dh = 0;
-    for (const auto& b : s.shell_blocks)
-      for (size_t e = 0; e < b.size(); ++e) {
-        di += b.d_internal[e];
-        dh += b.d_hourglass[e];
-      }
     s.internal_pending += di;
     s.hourglass_pending += dh;
   }
@@ -260,7 +270,8 @@ class ShellComponent : public Component {
   }
 
   std::vector<ShellMaterial> materials_;
-  std::vector<int32_t> nodes_;  // nodes with shells
+  std::vector<double> chunk_work_;  // internal and hourglass work per chunk of a block
+  std::vector<int32_t> nodes_;      // nodes with shells
   std::vector<int64_t> start_, slot_;
 };
 

@@ -7,13 +7,27 @@
 // stress after it satisfies sigma_zz = 0 and the yield condition to round-off, without the
 // "iterate on the thickness strain" approximation.
 //
+// The update works on kLanes points at once (fe/shell_lanes.hpp). Over one hardening segment
+// (linear hardening: the whole curve) the yield stress is a line, sigma_y = s_n + H dep, and with
+// dep = 2/3 dgamma q the consistent yield stress is R(dgamma) = k s_n / (1 - 2/3 k H dgamma) in
+// closed form (k: the rate factor). The consistency condition is then the root of
+//   f(dgamma) = 3/2 xi(dgamma) - R(dgamma)^2,  xi = A / (1 + e_a dgamma)^2 + B / (1 + 2G dgamma)^2,
+// a function free of square roots that decreases monotonically for H >= 0 between f(0) > 0 and an
+// upper bound where f <= 0. Newton's method kept inside that bracket (bisection when a step would
+// leave it) converges in two to four steps from the start below. A tabulated curve takes the
+// segment containing the current plastic strain and moves to the next one while the solution lies
+// beyond its end: the consistency function on the next segment's line equals the true one beyond
+// that end, so the result is exact for the piecewise-linear curve.
+//
 // In-plane stress in Voigt order xx, yy, xy (tensor shear). Transverse shear stays elastic (a
 // common shell simplification: it is small in thin shells and the yield surface is in-plane).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/curve.hpp"
 #include "fe/material.hpp"
+#include "fe/shell_lanes.hpp"
 
 namespace legsim {
 
@@ -23,6 +37,8 @@ struct PlaneStressJ2 {
   double sigma_y0 = 0, H = 0;    // linear hardening
   const Curve* curve = nullptr;  // tabulated yield stress vs effective plastic strain
   double cs_c = 0, cs_p = 0;     // Cowper-Symonds D (1/s) and p; c = 0: no rate effect
+  double ea = 0, g2 = 0;         // eigenvalues of C P: E / (3 (1 - nu)) and 2 G
+  double m_min = 0;              // min(ea, g2): the slowest decay of the trial stress
 
   PlaneStressJ2() = default;
   PlaneStressJ2(const Material& m, const Curve* hardening)
@@ -33,9 +49,12 @@ struct PlaneStressJ2 {
         c12(m.poisson * m.youngs / (1 - m.poisson * m.poisson)),
         sigma_y0(m.yield_stress),
         H(m.hardening_modulus()),
-        curve(hardening),
+        curve(hardening && !hardening->empty() ? hardening : nullptr),
         cs_c(m.cowper_symonds_c),
-        cs_p(m.cowper_symonds_p) {}
+        cs_p(m.cowper_symonds_p),
+        ea(m.youngs / (3.0 * (1.0 - m.poisson))),
+        g2(2.0 * m.shear_modulus()),
+        m_min(std::min(ea, g2)) {}
 
   double yield(double ep) const { return curve ? curve->eval_extrapolated(ep) : sigma_y0 + H * ep; }
   double slope(double ep) const { return curve ? curve->slope(ep) : H; }
@@ -51,47 +70,191 @@ struct PlaneStressJ2 {
     s[1] += c12 * de[0] + c11 * de[1];
     s[2] += G * de[2];
   }
+  void elastic(vd de0, vd de1, vd de2, vd& s0, vd& s1, vd& s2) const {
+    s0 += c11 * de0 + c12 * de1;
+    s1 += c12 * de0 + c11 * de1;
+    s2 += G * de2;
+  }
 
-  // Return of a trial stress s onto the yield surface scaled by `rate_scale`. Updates s and ep;
-  // returns the effective plastic strain increment (0 when elastic).
+  // Return of n <= kMaxGroup vectors of kLanes trial stresses each onto the yield surface scaled
+  // by the rate factors k. Point j of the group has its stress in s[j * stride + 0, 1, 2] (so a
+  // shell's through-thickness stress records can be passed as they are) and its plastic strain in
+  // ep[j], both updated. The group's Newton iterations interleave: one point's iteration is a
+  // chain of dependent divisions, and independent chains side by side keep the divider busy.
+  // Each lane's iterations depend on its own data only.
+  static constexpr int kMaxGroup = 10;
+  void return_group(int n, vd* s, int stride, vd* ep, const vd* k) const;
+
+  // kLanes points.
+  void return_lanes(vd& s0, vd& s1, vd& s2, vd& ep, vd k) const {
+    vd v[3] = {s0, s1, s2};
+    return_group(1, v, 3, &ep, &k);
+    s0 = v[0];
+    s1 = v[1];
+    s2 = v[2];
+  }
+
+  // One point (the lanes' algorithm on a single point, so the same bits as in a kernel); returns
+  // the effective plastic strain increment.
   double return_map(double s[3], double& ep, double rate_scale = 1.0) const {
-    const double sa = s[0] + s[1], sb = s[1] - s[0], sc = s[2];
-    // q^2 = 3/2 xi, xi = s^T P s = (sa^2 / 6 + sb^2 / 2 + 2 sc^2) with sa = xx + yy, sb = yy - xx
-    const double A = sa * sa / 6.0, B = 0.5 * sb * sb + 2.0 * sc * sc;
-    const double q2 = 1.5 * (A + B);
-    const double sy = rate_scale * yield(ep);
-    if (q2 <= sy * sy) return 0.0;
-    const double q_tr = std::sqrt(q2);
-    const double ea = E / (3.0 * (1.0 - nu)), g2 = 2.0 * G;
-    // Start from the radial-return estimate, dep = (q - sy) / (3G + H), dgamma = 3/2 dep / q.
-    double dg = 1.5 * (q_tr - sy) / ((3.0 * G + std::max(rate_scale * slope(ep), 0.0)) * q_tr);
-    double dep = 0;
-    for (int it = 0; it < 30; ++it) {
-      const double fa = 1.0 / (1.0 + ea * dg), fb = 1.0 / (1.0 + g2 * dg);
-      const double xi = A * fa * fa + B * fb * fb;
-      const double q = std::sqrt(1.5 * xi);
-      dep = (2.0 / 3.0) * dg * q;
-      const double r = q - rate_scale * yield(ep + dep);
-      // dq/dgamma from dxi/dgamma = -2 (A ea fa^3 + B g2 fb^3)
-      const double dq = -1.5 * (A * ea * fa * fa * fa + B * g2 * fb * fb * fb) / q;
-      const double ddep = (2.0 / 3.0) * (q + dg * dq);
-      const double dr = dq - rate_scale * slope(ep + dep) * ddep;
-      const double step = -r / dr;
-      dg += step;
-      if (dg < 0) dg = 0;
-      if (std::abs(r) <= 1e-12 * sy) break;
-    }
-    const double fa = 1.0 / (1.0 + ea * dg), fb = 1.0 / (1.0 + g2 * dg);
-    const double na = sa * fa, nb = sb * fb;
-    s[0] = 0.5 * (na - nb);
-    s[1] = 0.5 * (na + nb);
-    s[2] = sc * fb;
-    const double q = std::sqrt(1.5 * (A * fa * fa + B * fb * fb));
-    dep = (2.0 / 3.0) * dg * q;
-    ep += dep;
+    vd v0 = splat(s[0]), v1 = splat(s[1]), v2 = splat(s[2]), e = splat(ep);
+    return_lanes(v0, v1, v2, e, splat(rate_scale));
+    s[0] = v0[0];
+    s[1] = v1[0];
+    s[2] = v2[0];
+    const double dep = e[0] - ep;
+    ep = e[0];
     return dep;
   }
+
+ private:
+  // The yield line of a tabulated curve's segment `seg` at ep: value and slope (the end segments
+  // extend beyond the table, as Curve::eval_extrapolated), and the plastic strain where the next
+  // segment starts (infinite on the last).
+  void segment_line(size_t seg, double ep, double& sy, double& h, double& end) const {
+    const auto& x = curve->x;
+    const auto& y = curve->y;
+    if (x.size() < 2) {
+      sy = y.front();
+      h = 0;
+      end = std::numeric_limits<double>::infinity();
+      return;
+    }
+    h = (y[seg + 1] - y[seg]) / (x[seg + 1] - x[seg]);
+    sy = y[seg] + h * (ep - x[seg]);
+    end = seg + 2 < x.size() ? x[seg + 1] : std::numeric_limits<double>::infinity();
+  }
+  size_t segment_of(double ep) const {
+    const auto& x = curve->x;
+    if (x.size() < 2) return 0;
+    const size_t i = static_cast<size_t>(std::upper_bound(x.begin(), x.end(), ep) - x.begin());
+    return std::min(i == 0 ? 0 : i - 1, x.size() - 2);
+  }
 };
+
+inline void PlaneStressJ2::return_group(int n, vd* s, int stride, vd* ep, const vd* k) const {
+  constexpr int NG = kMaxGroup;
+  vd sa[NG], sb[NG], A[NG], B[NG], c[NG], h[NG], end[NG];
+  vmask yielding[NG];
+  size_t seg[NG][kLanes];
+  bool any_yielding = false;
+  for (int j = 0; j < n; ++j) {
+    const vd* sj = s + stride * j;
+    sa[j] = sj[0] + sj[1];
+    sb[j] = sj[1] - sj[0];
+    // q^2 = 3/2 xi, xi = s^T P s = A + B with sa = xx + yy, sb = yy - xx
+    A[j] = sa[j] * sa[j] * (1.0 / 6.0);
+    B[j] = 0.5 * sb[j] * sb[j] + 2.0 * sj[2] * sj[2];
+    h[j] = splat(H);
+    c[j] = k[j] * (sigma_y0 + H * ep[j]);
+    end[j] = splat(std::numeric_limits<double>::infinity());
+    if (curve)
+      for (int l = 0; l < kLanes; ++l) {
+        double a0, b0, c0;
+        seg[j][l] = segment_of(ep[j][l]);
+        segment_line(seg[j][l], ep[j][l], a0, b0, c0);
+        c[j][l] = k[j][l] * a0;
+        h[j][l] = b0;
+        end[j][l] = c0;
+      }
+    yielding[j] = 1.5 * (A[j] + B[j]) > c[j] * c[j];
+    any_yielding = any_yielding || any(yielding[j]);
+  }
+  if (!any_yielding) return;
+
+  vd qt[NG], dg[NG], dep[NG], lo[NG], hi[NG], a[NG];
+  vmask open[NG], active[NG];
+  for (int j = 0; j < n; ++j) {
+    qt[j] = vsqrt(1.5 * (A[j] + B[j]));
+    open[j] = yielding[j];
+    dg[j] = dep[j] = vd{};
+  }
+  // Each pass after the first moves lanes one segment on; the last segment has no end.
+  for (int pass = 0;; ++pass) {
+    bool any_active = false;
+    for (int j = 0; j < n; ++j) {
+      if (!any(open[j])) {
+        active[j] = vmask{};
+        continue;
+      }
+      a[j] = (2.0 / 3.0) * k[j] * h[j];
+      const vd over = qt[j] - c[j];
+      // Bracket [0, hi] with f(0) > 0 >= f(hi): R >= k s_n for H >= 0 and xi <= q^2 / (1 + m
+      // dgamma)^2 give hi = (q - k s_n) / (k s_n m); R has its pole at 1 / a. Softening
+      // (H < 0): R >= k s_n / (1 - a dgamma) bounds the root while m exceeds -a q / (k s_n).
+      const vd den = c[j] * m_min + vmin(a[j], vd{}) * qt[j];
+      const vmask pole = (a[j] > 0) & (over * a[j] >= den);
+      hi[j] = (pole ? splat(1.0) : over) / (pole ? a[j] : den);
+      hi[j] = pole | (den > 0) ? hi[j] : splat(1e30 / m_min);
+      lo[j] = vd{};
+      // Start: the exact root when the trial stress is all in one eigenmode (A = 0 or B = 0),
+      // with the decay rate e_a or 2G weighted by the modes' shares otherwise:
+      // dgamma_0 = (q - k s_n) / (k s_n kappa + q a), kappa = (A e_a + B 2G) / (A + B).
+      if (pass == 0) {
+        const vd AB = A[j] + B[j], kAB = A[j] * ea + B[j] * g2;
+        dg[j] = over * AB / vmax(c[j] * kAB + qt[j] * a[j] * AB, 1e-3 * c[j] * kAB);
+      }
+      dg[j] = open[j] & ~((dg[j] > lo[j]) & (dg[j] < hi[j])) ? 0.5 * hi[j] : dg[j];
+      active[j] = open[j];
+      any_active = true;
+    }
+    if (!any_active) break;
+    for (int it = 0; it < 60 && any_active; ++it) {
+      any_active = false;
+      for (int j = 0; j < n; ++j) {
+        if (!any(active[j])) continue;
+        const vd d = dg[j], aj = a[j], cj = c[j];
+        // One division for the three factors 1 / (1 + e_a dg), 1 / (1 + 2G dg), 1 / (1 - a dg).
+        const vd ua = 1.0 + ea * d, ub = 1.0 + g2 * d, ur = 1.0 - aj * d;
+        const vd uab = ua * ub, inv = 1.0 / (uab * ur);
+        const vd fa = ub * ur * inv, fb = ua * ur * inv, fr = uab * inv, R = cj * fr;
+        const vd xa = A[j] * fa * fa, xb = B[j] * fb * fb, R2 = R * R;
+        const vd f = 1.5 * (xa + xb) - R2;
+        const vd df = -3.0 * (xa * ea * fa + xb * g2 * fb) - 2.0 * R2 * aj * fr;
+        lo[j] = f > 0 ? d : lo[j];
+        hi[j] = f > 0 ? hi[j] : d;
+        vd next = d - f / df;
+        next = (next > lo[j]) & (next < hi[j]) ? next : 0.5 * (lo[j] + hi[j]);
+        // Quadratic convergence: a step below 1e-9 leaves an error near round-off.
+        const vmask more = active[j] & (vabs(next - d) > 1e-9 * next + 1e-14 / m_min);
+        dg[j] = active[j] ? next : d;
+        active[j] = more;
+        any_active = any_active || any(more);
+      }
+    }
+    bool again = false;
+    for (int j = 0; j < n; ++j) {
+      if (!any(open[j])) continue;
+      dep[j] = open[j] ? (2.0 / 3.0) * dg[j] * c[j] / (1.0 - a[j] * dg[j]) : dep[j];
+      if (!curve) {
+        open[j] = vmask{};
+        continue;
+      }
+      // Lanes whose plastic strain passed their segment's end continue on the next segment.
+      open[j] = open[j] & (ep[j] + dep[j] >= end[j]);
+      for (int l = 0; l < kLanes; ++l) {
+        if (!open[j][l]) continue;
+        double a0, b0, c0;
+        segment_line(++seg[j][l], ep[j][l], a0, b0, c0);
+        c[j][l] = k[j][l] * a0;
+        h[j][l] = b0;
+        end[j][l] = c0;
+        again = true;
+      }
+    }
+    if (!again) break;
+  }
+  for (int j = 0; j < n; ++j) {
+    if (!any(yielding[j])) continue;
+    vd* sj = s + stride * j;
+    const vd ua = 1.0 + ea * dg[j], ub = 1.0 + g2 * dg[j], inv = 1.0 / (ua * ub);
+    const vd na = sa[j] * ub * inv, nb = sb[j] * ua * inv;
+    sj[0] = yielding[j] ? 0.5 * (na - nb) : sj[0];
+    sj[1] = yielding[j] ? 0.5 * (na + nb) : sj[1];
+    sj[2] = yielding[j] ? sj[2] * ua * inv : sj[2];
+    ep[j] += yielding[j] ? dep[j] : vd{};
+  }
+}
 
 // Plane-stress von Mises stress of (xx, yy, xy).
 inline double von_mises_plane(const double s[3]) {

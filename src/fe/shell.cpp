@@ -57,18 +57,21 @@ ShellMaterial::ShellMaterial(const Material& m, const Curve* hardening)
 
 namespace {
 
+// The geometry below is written once for T = double (set-up, stable step) and T = vd (kLanes
+// elements of a batch, fe/shell_lanes.hpp).
+
 // Co-rotational frame and local coordinates (relative to the centroid). Quads: e3 along the
 // cross product of the diagonals (Belytschko-Tsay); triangles: of two sides. e1 along side 1-2.
-template <int NN>
-inline void local_frame(const double p[4][3], double e[3][3], double xl[4], double yl[4],
-                        double zl[4]) {
-  double c[3];
+template <int NN, class T>
+[[gnu::always_inline]] inline void local_frame(const T p[4][3], T e[3][3], T xl[4], T yl[4],
+                                               T zl[4]) {
+  T c[3];
   for (int i = 0; i < 3; ++i) {
-    double s = 0;
-    for (int n = 0; n < NN; ++n) s += p[n][i];
-    c[i] = s / NN;
+    T s = p[0][i];
+    for (int n = 1; n < NN; ++n) s += p[n][i];
+    c[i] = s * (1.0 / NN);
   }
-  double d1[3], d2[3];
+  T d1[3], d2[3];
   for (int i = 0; i < 3; ++i) {
     if (NN == 4) {
       d1[i] = p[2][i] - p[0][i];
@@ -78,14 +81,14 @@ inline void local_frame(const double p[4][3], double e[3][3], double xl[4], doub
       d2[i] = p[2][i] - p[0][i];
     }
   }
-  double n3[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
-                  d1[0] * d2[1] - d1[1] * d2[0]};
-  const double inv3 = 1.0 / std::sqrt(n3[0] * n3[0] + n3[1] * n3[1] + n3[2] * n3[2]);
-  for (double& v : n3) v *= inv3;
-  double s12[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
-  const double sn = s12[0] * n3[0] + s12[1] * n3[1] + s12[2] * n3[2];
+  T n3[3] = {d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+             d1[0] * d2[1] - d1[1] * d2[0]};
+  const T inv3 = 1.0 / vsqrt(n3[0] * n3[0] + n3[1] * n3[1] + n3[2] * n3[2]);
+  for (T& v : n3) v *= inv3;
+  T s12[3] = {p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]};
+  const T sn = s12[0] * n3[0] + s12[1] * n3[1] + s12[2] * n3[2];
   for (int i = 0; i < 3; ++i) s12[i] -= sn * n3[i];
-  const double inv1 = 1.0 / std::sqrt(s12[0] * s12[0] + s12[1] * s12[1] + s12[2] * s12[2]);
+  const T inv1 = 1.0 / vsqrt(s12[0] * s12[0] + s12[1] * s12[1] + s12[2] * s12[2]);
   for (int i = 0; i < 3; ++i) {
     e[0][i] = s12[i] * inv1;
     e[2][i] = n3[i];
@@ -94,7 +97,7 @@ inline void local_frame(const double p[4][3], double e[3][3], double xl[4], doub
   e[1][1] = e[2][2] * e[0][0] - e[2][0] * e[0][2];
   e[1][2] = e[2][0] * e[0][1] - e[2][1] * e[0][0];
   for (int n = 0; n < NN; ++n) {
-    const double r[3] = {p[n][0] - c[0], p[n][1] - c[1], p[n][2] - c[2]};
+    const T r[3] = {p[n][0] - c[0], p[n][1] - c[1], p[n][2] - c[2]};
     xl[n] = e[0][0] * r[0] + e[0][1] * r[1] + e[0][2] * r[2];
     yl[n] = e[1][0] * r[0] + e[1][1] * r[1] + e[1][2] * r[2];
     zl[n] = e[2][0] * r[0] + e[2][1] * r[1] + e[2][2] * r[2];
@@ -102,11 +105,11 @@ inline void local_frame(const double p[4][3], double e[3][3], double xl[4], doub
 }
 
 // In-plane shape-function gradients at the centre; returns the area.
-template <int NN>
-inline double gradients(const double xl[4], const double yl[4], double b1[4], double b2[4]) {
+template <int NN, class T>
+[[gnu::always_inline]] inline T gradients(const T xl[4], const T yl[4], T b1[4], T b2[4]) {
   if (NN == 4) {
-    const double a2 = (xl[2] - xl[0]) * (yl[3] - yl[1]) + (xl[1] - xl[3]) * (yl[2] - yl[0]);
-    const double inv = 1.0 / a2;
+    const T a2 = (xl[2] - xl[0]) * (yl[3] - yl[1]) + (xl[1] - xl[3]) * (yl[2] - yl[0]);
+    const T inv = 1.0 / a2;
     b1[0] = (yl[1] - yl[3]) * inv;
     b1[1] = (yl[2] - yl[0]) * inv;
     b1[2] = (yl[3] - yl[1]) * inv;
@@ -117,24 +120,27 @@ inline double gradients(const double xl[4], const double yl[4], double b1[4], do
     b2[3] = (xl[2] - xl[0]) * inv;
     return 0.5 * a2;
   }
-  const double a2 = (xl[1] - xl[0]) * (yl[2] - yl[0]) - (xl[2] - xl[0]) * (yl[1] - yl[0]);
-  const double inv = 1.0 / a2;
+  const T a2 = (xl[1] - xl[0]) * (yl[2] - yl[0]) - (xl[2] - xl[0]) * (yl[1] - yl[0]);
+  const T inv = 1.0 / a2;
   b1[0] = (yl[1] - yl[2]) * inv;
   b1[1] = (yl[2] - yl[0]) * inv;
   b1[2] = (yl[0] - yl[1]) * inv;
   b2[0] = (xl[2] - xl[1]) * inv;
   b2[1] = (xl[0] - xl[2]) * inv;
   b2[2] = (xl[1] - xl[0]) * inv;
-  b1[3] = b2[3] = 0;
+  b1[3] = b2[3] = 0.0 * a2;
   return 0.5 * a2;
 }
 
 // Inverse of the symmetric "inertia" J = sum (|r|^2 I - r r^T) of the nodes about the centroid,
 // for the rigid-body projection.
-inline void inertia_inverse(const double xl[4], const double yl[4], const double zl[4],
-                            double ji[3][3]) {
-  double j00 = 0, j11 = 0, j22 = 0, j01 = 0, j02 = 0, j12 = 0;
-  for (int n = 0; n < 4; ++n) {
+template <class T>
+[[gnu::always_inline]] inline void inertia_inverse(const T xl[4], const T yl[4], const T zl[4],
+                                                   T ji[3][3]) {
+  T j00 = yl[0] * yl[0] + zl[0] * zl[0], j11 = xl[0] * xl[0] + zl[0] * zl[0],
+    j22 = xl[0] * xl[0] + yl[0] * yl[0], j01 = -xl[0] * yl[0], j02 = -xl[0] * zl[0],
+    j12 = -yl[0] * zl[0];
+  for (int n = 1; n < 4; ++n) {
     j00 += yl[n] * yl[n] + zl[n] * zl[n];
     j11 += xl[n] * xl[n] + zl[n] * zl[n];
     j22 += xl[n] * xl[n] + yl[n] * yl[n];
@@ -142,10 +148,9 @@ inline void inertia_inverse(const double xl[4], const double yl[4], const double
     j02 -= xl[n] * zl[n];
     j12 -= yl[n] * zl[n];
   }
-  const double c00 = j11 * j22 - j12 * j12, c01 = j02 * j12 - j01 * j22,
-               c02 = j01 * j12 - j11 * j02;
-  const double det = j00 * c00 + j01 * c01 + j02 * c02;
-  const double inv = 1.0 / det;
+  const T c00 = j11 * j22 - j12 * j12, c01 = j02 * j12 - j01 * j22, c02 = j01 * j12 - j11 * j02;
+  const T det = j00 * c00 + j01 * c01 + j02 * c02;
+  const T inv = 1.0 / det;
   ji[0][0] = c00 * inv;
   ji[0][1] = ji[1][0] = c01 * inv;
   ji[0][2] = ji[2][0] = c02 * inv;
@@ -156,17 +161,19 @@ inline void inertia_inverse(const double xl[4], const double yl[4], const double
 
 // Removes the rigid rotation that fits the nodal velocities (Belytschko & Leviathan 1994): for a
 // warped element the nodes lie off the mid-plane and a rigid rotation would otherwise strain it.
-inline void project_velocities(const double xl[4], const double yl[4], const double zl[4],
-                               double v[4][3], double w[4][3]) {
-  double ji[3][3];
+template <class T>
+[[gnu::always_inline]] inline void project_velocities(const T xl[4], const T yl[4], const T zl[4],
+                                                      T v[4][3], T w[4][3]) {
+  T ji[3][3];
   inertia_inverse(xl, yl, zl, ji);
-  double h[3] = {0, 0, 0};
-  for (int n = 0; n < 4; ++n) {
+  T h[3] = {yl[0] * v[0][2] - zl[0] * v[0][1], zl[0] * v[0][0] - xl[0] * v[0][2],
+            xl[0] * v[0][1] - yl[0] * v[0][0]};
+  for (int n = 1; n < 4; ++n) {
     h[0] += yl[n] * v[n][2] - zl[n] * v[n][1];
     h[1] += zl[n] * v[n][0] - xl[n] * v[n][2];
     h[2] += xl[n] * v[n][1] - yl[n] * v[n][0];
   }
-  double om[3];
+  T om[3];
   for (int i = 0; i < 3; ++i) om[i] = ji[i][0] * h[0] + ji[i][1] * h[1] + ji[i][2] * h[2];
   for (int n = 0; n < 4; ++n) {
     v[n][0] -= om[1] * zl[n] - om[2] * yl[n];
@@ -177,17 +184,20 @@ inline void project_velocities(const double xl[4], const double yl[4], const dou
 }
 
 // The transpose of the projection on the forces: removes the unbalanced moment about the centroid.
-inline void project_forces(const double xl[4], const double yl[4], const double zl[4],
-                           double f[4][3], const double m[4][3]) {
-  double ji[3][3];
+template <class T>
+[[gnu::always_inline]] inline void project_forces(const T xl[4], const T yl[4], const T zl[4],
+                                                  T f[4][3], const T m[4][3]) {
+  T ji[3][3];
   inertia_inverse(xl, yl, zl, ji);
-  double t[3] = {0, 0, 0};
-  for (int n = 0; n < 4; ++n) {
+  T t[3] = {yl[0] * f[0][2] - zl[0] * f[0][1] + m[0][0],
+            zl[0] * f[0][0] - xl[0] * f[0][2] + m[0][1],
+            xl[0] * f[0][1] - yl[0] * f[0][0] + m[0][2]};
+  for (int n = 1; n < 4; ++n) {
     t[0] += yl[n] * f[n][2] - zl[n] * f[n][1] + m[n][0];
     t[1] += zl[n] * f[n][0] - xl[n] * f[n][2] + m[n][1];
     t[2] += xl[n] * f[n][1] - yl[n] * f[n][0] + m[n][2];
   }
-  double a[3];
+  T a[3];
   for (int i = 0; i < 3; ++i) a[i] = ji[i][0] * t[0] + ji[i][1] * t[1] + ji[i][2] * t[2];
   for (int n = 0; n < 4; ++n) {
     f[n][0] -= a[1] * zl[n] - a[2] * yl[n];
@@ -196,174 +206,186 @@ inline void project_forces(const double xl[4], const double yl[4], const double 
   }
 }
 
-inline double max_side(const double p[4][3], int nn) {
-  double l2 = 0;
+template <class T>
+inline T max_side(const T p[4][3], int nn) {
+  T l2 = 0.0 * p[0][0];
   for (int n = 0; n < nn; ++n) {
     const int k = (n + 1) % nn;
-    const double dx = p[k][0] - p[n][0], dy = p[k][1] - p[n][1], dz = p[k][2] - p[n][2];
-    l2 = std::max(l2, dx * dx + dy * dy + dz * dz);
+    const T dx = p[k][0] - p[n][0], dy = p[k][1] - p[n][1], dz = p[k][2] - p[n][2];
+    l2 = vmax(l2, dx * dx + dy * dy + dz * dz);
   }
-  return std::sqrt(l2);
+  return vsqrt(l2);
 }
 
 // Characteristic length over the wave speed sqrt(E / ((1 - nu) rho)): for a square one-point
 // element the dilatation mode has omega = 2 c / L exactly with L_s = A / (longest side); for the
 // equilateral constant-strain triangle it needs L_s = 2A / (longest side) * sqrt(8/9).
-inline double stable_step(double area, double lmax, bool tri, double c) {
-  const double ls = tri ? 2.0 * area / lmax * std::sqrt(8.0 / 9.0) : area / lmax;
-  return ls / c;
+template <class T>
+inline T stable_step(T area, T lmax, bool tri, double c) {
+  const double f = tri ? 2.0 * std::sqrt(8.0 / 9.0) / c : 1.0 / c;
+  return area / lmax * f;
 }
 
-template <int NN>
-void kernel(ShellBlock& b, const ShellMaterial& sm, const ShellKernelArgs& a, size_t begin,
-            size_t end, double* slots) {
-  const Material& mat = *sm.mat;
-  const double E = mat.youngs, nu = mat.poisson, G = mat.shear_modulus(), rho = mat.density;
-  const double c_wave = std::sqrt(E / ((1.0 - nu) * rho));
-  const double dt = a.dt_prev;
-  const int nip = b.nip;
-  const bool stiff_hg = b.hourglass.form == HourglassForm::stiffness;
-  const double qh = NN == 4 ? b.hourglass.coefficient : 0.0;
-  const double ks = kShellShearFactor;
-  const double zfac = (1.0 - 2.0 * nu) / E;
+// What the kernel needs of a block and its material, once per call.
+struct BlockConsts {
+  double E, nu, G, c_wave, dt, dt_prev2, zfac, qh, fail;
+  bool stiff_hg, rate;
+  int nip;
+  double zf[kShellMaxPoints], wk[kShellMaxPoints];  // half the Gauss abscissae; weights
+};
+
+constexpr double kHourglassVector[4] = {1, -1, 1, -1};
+
+// One batch of kLanes alive elements idx[0..kLanes) of which the first nl are real (the others
+// repeat one of them and are computed but not stored).
+template <int NN, bool Plastic>
+void shell_batch(ShellBlock& b, const ShellMaterial& sm, const BlockConsts& k,
+                 const ShellKernelArgs& a, const size_t (&idx)[kLanes], int nl, double* slots) {
+  const double dt = k.dt, ks = kShellShearFactor, nw = 1.0 / NN;
   const PlaneStressJ2& law = sm.law;
-  const bool rate = sm.plastic && law.cs_c > 0;
-  constexpr double nw = 1.0 / NN;
-  constexpr double hvec[4] = {1, -1, 1, -1};
+  bool contiguous = nl == kLanes;
+  for (int l = 1; l < kLanes; ++l) contiguous = contiguous && idx[l] == idx[0] + l;
 
-  for (size_t e = begin; e < end; ++e) {
-    double* out = slots + 24 * (b.offset + e);
-    if (!b.alive[e]) {
-      std::fill(out, out + 24, 0.0);
-      b.d_internal[e] = b.d_hourglass[e] = 0.0;
-      b.dt_stable[e] = 1e30;
-      continue;
-    }
-    const int32_t* cn = &b.conn[4 * e];
-    double p[4][3] = {}, pm[4][3] = {}, v[4][3] = {}, w[4][3] = {};
-    for (int n = 0; n < NN; ++n) {
-      const int32_t k = cn[n];
-      p[n][0] = a.x[k];
-      p[n][1] = a.y[k];
-      p[n][2] = a.z[k];
-      v[n][0] = a.vx[k];
-      v[n][1] = a.vy[k];
-      v[n][2] = a.vz[k];
-      w[n][0] = a.wx[k];
-      w[n][1] = a.wy[k];
-      w[n][2] = a.wz[k];
-      for (int i = 0; i < 3; ++i) pm[n][i] = p[n][i] - 0.5 * dt * v[n][i];
-    }
+  vd p[4][3], pm[4][3], v[4][3], w[4][3];
+  for (int n = 0; n < NN; ++n) {
+    int64_t off[kLanes];
+    for (int l = 0; l < kLanes; ++l) off[l] = b.conn[4 * idx[l] + n];
+    p[n][0] = gather(a.x, off);
+    p[n][1] = gather(a.y, off);
+    p[n][2] = gather(a.z, off);
+    v[n][0] = gather(a.vx, off);
+    v[n][1] = gather(a.vy, off);
+    v[n][2] = gather(a.vz, off);
+    w[n][0] = gather(a.wx, off);
+    w[n][1] = gather(a.wy, off);
+    w[n][2] = gather(a.wz, off);
+    for (int i = 0; i < 3; ++i) pm[n][i] = p[n][i] - (0.5 * dt) * v[n][i];
+  }
 
-    // Rates at the mid-step configuration: a discrete rigid rotation is a skew field there, so it
-    // strains nothing (the Cayley transform of the rotation).
-    double em[3][3], xm[4], ym[4], zm[4], b1[4], b2[4];
-    local_frame<NN>(pm, em, xm, ym, zm);
-    const double am = gradients<NN>(xm, ym, b1, b2);
-    double vl[4][3] = {}, wl[4][3] = {};
-    for (int n = 0; n < NN; ++n)
-      for (int i = 0; i < 3; ++i) {
-        vl[n][i] = em[i][0] * v[n][0] + em[i][1] * v[n][1] + em[i][2] * v[n][2];
-        wl[n][i] = em[i][0] * w[n][0] + em[i][1] * w[n][1] + em[i][2] * w[n][2];
+  // Rates at the mid-step configuration: a discrete rigid rotation is a skew field there, so it
+  // strains nothing (the Cayley transform of the rotation).
+  vd em[3][3], xm[4], ym[4], zm[4], b1[4], b2[4];
+  local_frame<NN>(pm, em, xm, ym, zm);
+  const vd am = gradients<NN>(xm, ym, b1, b2);
+  vd vl[4][3], wl[4][3];
+  for (int n = 0; n < NN; ++n)
+    for (int i = 0; i < 3; ++i) {
+      vl[n][i] = em[i][0] * v[n][0] + em[i][1] * v[n][1] + em[i][2] * v[n][2];
+      wl[n][i] = em[i][0] * w[n][0] + em[i][1] * w[n][1] + em[i][2] * w[n][2];
+    }
+  if constexpr (NN == 4) project_velocities(xm, ym, zm, vl, wl);
+  vd dmx = b1[0] * vl[0][0], dmy = b2[0] * vl[0][1], gmxy = b2[0] * vl[0][0] + b1[0] * vl[0][1],
+     kx = b1[0] * wl[0][1], ky = -b2[0] * wl[0][0], gkxy = b2[0] * wl[0][1] - b1[0] * wl[0][0],
+     gxz = b1[0] * vl[0][2] + nw * wl[0][1], gyz = b2[0] * vl[0][2] - nw * wl[0][0];
+  for (int n = 1; n < NN; ++n) {
+    dmx += b1[n] * vl[n][0];
+    dmy += b2[n] * vl[n][1];
+    gmxy += b2[n] * vl[n][0] + b1[n] * vl[n][1];
+    kx += b1[n] * wl[n][1];
+    ky -= b2[n] * wl[n][0];
+    gkxy += b2[n] * wl[n][1] - b1[n] * wl[n][0];
+    gxz += b1[n] * vl[n][2] + nw * wl[n][1];
+    gyz += b2[n] * vl[n][2] - nw * wl[n][0];
+  }
+
+  // Through-thickness integration of the material update. Membrane and bending strain
+  // increments; the transverse shear increments are the same at every point.
+  const int nip = k.nip;
+  vd sig[5 * kShellMaxPoints], eps[kShellMaxPoints];
+  load_records(b.stress.data(), 5 * nip, idx, contiguous, sig);
+  if constexpr (Plastic) load_records(b.plastic_strain.data(), nip, idx, contiguous, eps);
+  const vd t = load_lanes(b.thickness.data(), idx, contiguous);
+  const vd dgyz = (k.G * dt) * gyz, dgxz = (k.G * dt) * gxz;
+  const vd ddm0 = dmx * dt, ddm1 = dmy * dt, ddm2 = gmxy * dt, ddk0 = kx * dt, ddk1 = ky * dt,
+           ddk2 = gkxy * dt;
+  vd old[5 * kShellMaxPoints], z[kShellMaxPoints], de[kShellMaxPoints][3];
+  for (int kp = 0; kp < nip; ++kp) {
+    vd* s = sig + 5 * kp;
+    for (int c = 0; c < 5; ++c) old[5 * kp + c] = s[c];
+    z[kp] = k.zf[kp] * t;
+    de[kp][0] = ddm0 + z[kp] * ddk0;
+    de[kp][1] = ddm1 + z[kp] * ddk1;
+    de[kp][2] = ddm2 + z[kp] * ddk2;
+    law.elastic(de[kp][0], de[kp][1], de[kp][2], s[0], s[1], s[2]);
+    s[3] += dgyz;
+    s[4] += dgxz;
+  }
+  vd ep_max = {};
+  if constexpr (Plastic) {
+    vd scale[kShellMaxPoints];
+    for (vd& f : scale) f = splat(1.0);
+    for (int kp = 0; kp < nip; ++kp) {
+      if (k.rate && dt > 0) {
+        const vd rx = de[kp][0] / dt, ry = de[kp][1] / dt, rxy = de[kp][2] / dt;
+        const vd r = vsqrt((4.0 / 3.0) * (rx * rx + ry * ry + rx * ry) + (1.0 / 3.0) * rxy * rxy);
+        for (int l = 0; l < kLanes; ++l) scale[kp][l] = law.rate_factor(r[l]);
       }
-    if (NN == 4) project_velocities(xm, ym, zm, vl, wl);
-    double dmx = 0, dmy = 0, gmxy = 0, kx = 0, ky = 0, gkxy = 0, gxz = 0, gyz = 0;
-    for (int n = 0; n < NN; ++n) {
-      dmx += b1[n] * vl[n][0];
-      dmy += b2[n] * vl[n][1];
-      gmxy += b2[n] * vl[n][0] + b1[n] * vl[n][1];
-      kx += b1[n] * wl[n][1];
-      ky -= b2[n] * wl[n][0];
-      gkxy += b2[n] * wl[n][1] - b1[n] * wl[n][0];
-      gxz += b1[n] * vl[n][2] + nw * wl[n][1];
-      gyz += b2[n] * vl[n][2] - nw * wl[n][0];
     }
+    law.return_group(nip, sig, 5, eps, scale);
+    for (int kp = 0; kp < nip; ++kp) ep_max = vmax(ep_max, eps[kp]);
+  }
+  vd nxx = {}, nyy = {}, nxy = {}, mxx = {}, myy = {}, mxy = {}, qyz = {}, qzx = {};
+  vd work = {}, dzz = {};
+  for (int kp = 0; kp < nip; ++kp) {
+    const double wk = k.wk[kp];
+    const vd* s = sig + 5 * kp;
+    const vd* o = old + 5 * kp;
+    work +=
+        wk *
+        (0.5 * ((o[0] + s[0]) * de[kp][0] + (o[1] + s[1]) * de[kp][1] + (o[2] + s[2]) * de[kp][2]) +
+         (0.5 * ks * dt) * ((o[3] + s[3]) * gyz + (o[4] + s[4]) * gxz));
+    dzz += wk * (k.zfac * (s[0] - o[0] + s[1] - o[1]) - (de[kp][0] + de[kp][1]));
+    nxx += wk * s[0];
+    nyy += wk * s[1];
+    nxy += wk * s[2];
+    const vd wz = wk * z[kp];
+    mxx += wz * s[0];
+    myy += wz * s[1];
+    mxy += wz * s[2];
+    qyz += wk * s[3];
+    qzx += wk * s[4];
+  }
+  store_records(b.stress.data(), 5 * nip, idx, nl, contiguous, sig);
+  if constexpr (Plastic) store_records(b.plastic_strain.data(), nip, idx, nl, contiguous, eps);
+  store_lanes(b.d_internal.data(), idx, nl, contiguous, work * am * t);
+  store_lanes(b.thickness.data(), idx, nl, contiguous, t * (1.0 + dzz));
+  nxx *= t;
+  nyy *= t;
+  nxy *= t;
+  mxx *= t;
+  myy *= t;
+  mxy *= t;
+  qyz *= ks * t;
+  qzx *= ks * t;
+  // Element erosion by effective plastic strain (any point, as LS-DYNA's NUMFIP = 1): the
+  // element stops carrying load from now on; its mass stays on the nodes.
+  const vmask eroded = k.fail > 0 ? ep_max >= k.fail : vmask{};
 
-    // Through-thickness integration of the material update.
-    const double t = b.thickness[e];
-    double* sig = &b.stress[5 * nip * e];
-    double* eps = &b.plastic_strain[nip * e];
-    double nxx = 0, nyy = 0, nxy = 0, mxx = 0, myy = 0, mxy = 0, qyz = 0, qzx = 0;
-    double work = 0, dzz = 0, ep_max = 0;
-    for (int k = 0; k < nip; ++k) {
-      const double z = 0.5 * t * b.zeta[k], wk = b.weight[k];
-      double* s = sig + 5 * k;
-      const double de[3] = {(dmx + z * kx) * dt, (dmy + z * ky) * dt, (gmxy + z * gkxy) * dt};
-      const double old[5] = {s[0], s[1], s[2], s[3], s[4]};
-      law.elastic(de, s);
-      if (sm.plastic) {
-        double scale = 1.0;
-        if (rate && dt > 0) {
-          const double rx = de[0] / dt, ry = de[1] / dt, rxy = de[2] / dt;
-          scale = law.rate_factor(
-              std::sqrt(4.0 / 3.0 * (rx * rx + ry * ry + rx * ry) + rxy * rxy / 3.0));
-        }
-        law.return_map(s, eps[k], scale);
-        ep_max = std::max(ep_max, eps[k]);
-      }
-      s[3] += G * gyz * dt;
-      s[4] += G * gxz * dt;
-      work += wk *
-              (0.5 * ((old[0] + s[0]) * de[0] + (old[1] + s[1]) * de[1] + (old[2] + s[2]) * de[2]) +
-               0.5 * ks * dt * ((old[3] + s[3]) * gyz + (old[4] + s[4]) * gxz));
-      dzz += wk * (-(de[0] + de[1]) + zfac * (s[0] - old[0] + s[1] - old[1]));
-      nxx += wk * s[0];
-      nyy += wk * s[1];
-      nxy += wk * s[2];
-      mxx += wk * z * s[0];
-      myy += wk * z * s[1];
-      mxy += wk * z * s[2];
-      qyz += wk * s[3];
-      qzx += wk * s[4];
-    }
-    b.d_internal[e] = work * am * t;
-    b.thickness[e] = t * (1.0 + dzz);
-    nxx *= t;
-    nyy *= t;
-    nxy *= t;
-    mxx *= t;
-    myy *= t;
-    mxy *= t;
-    qyz *= ks * t;
-    qzx *= ks * t;
-
-    // Element erosion by effective plastic strain (any point, as LS-DYNA's NUMFIP = 1): the
-    // element stops carrying load from now on; its mass stays on the nodes.
-    if (sm.fail > 0 && ep_max >= sm.fail) {
-      b.alive[e] = 0;
-      std::fill(sig, sig + 5 * nip, 0.0);
-      std::fill(out, out + 24, 0.0);
-      b.dt_stable[e] = 1e30;
-      b.d_hourglass[e] = 0.0;
-      continue;
-    }
-
-    // Forces at t(n) in the current frame.
-    double en[3][3], xn[4], yn[4], zn[4], c1[4], c2[4];
-    local_frame<NN>(p, en, xn, yn, zn);
-    const double an = gradients<NN>(xn, yn, c1, c2);
-    double fl[4][3] = {}, ml[4][3] = {};
-    for (int n = 0; n < NN; ++n) {
-      fl[n][0] = an * (c1[n] * nxx + c2[n] * nxy);
-      fl[n][1] = an * (c2[n] * nyy + c1[n] * nxy);
-      fl[n][2] = an * (c1[n] * qzx + c2[n] * qyz);
-      ml[n][0] = an * (-c2[n] * myy - c1[n] * mxy - nw * qyz);
-      ml[n][1] = an * (c1[n] * mxx + c2[n] * mxy + nw * qzx);
-    }
-    if (NN == 4 && qh > 0) {
+  // Forces at t(n) in the current frame.
+  vd en[3][3], xn[4], yn[4], zn[4], c1[4], c2[4];
+  local_frame<NN>(p, en, xn, yn, zn);
+  const vd an = gradients<NN>(xn, yn, c1, c2);
+  vd fl[4][3], ml[4][3];
+  for (int n = 0; n < NN; ++n) {
+    fl[n][0] = an * (c1[n] * nxx + c2[n] * nxy);
+    fl[n][1] = an * (c2[n] * nyy + c1[n] * nxy);
+    fl[n][2] = an * (c1[n] * qzx + c2[n] * qyz);
+    ml[n][0] = an * (-c2[n] * myy - c1[n] * mxy - nw * qyz);
+    ml[n][1] = an * (c1[n] * mxx + c2[n] * mxy + nw * qzx);
+    ml[n][2] = vd{};
+  }
+  vd d_hourglass = {};
+  if constexpr (NN == 4) {
+    if (k.qh > 0) {
       // Hourglass (Belytschko-Tsay 1984): gamma = h - (h.x) b1 - (h.y) b2 is orthogonal to the
       // linear fields; rates from the projected mid-step velocities, forces in the current frame.
-      double hxm = 0, hym = 0, hxn = 0, hyn = 0;
+      const double* hv = kHourglassVector;
+      vd hxm = xm[0] - xm[1] + xm[2] - xm[3], hym = ym[0] - ym[1] + ym[2] - ym[3],
+         hxn = xn[0] - xn[1] + xn[2] - xn[3], hyn = yn[0] - yn[1] + yn[2] - yn[3];
+      vd qd[5] = {}, gn[4], bb = {};
       for (int n = 0; n < 4; ++n) {
-        hxm += hvec[n] * xm[n];
-        hym += hvec[n] * ym[n];
-        hxn += hvec[n] * xn[n];
-        hyn += hvec[n] * yn[n];
-      }
-      double qd[5] = {0, 0, 0, 0, 0}, gn[4], bb = 0;
-      for (int n = 0; n < 4; ++n) {
-        const double gm = hvec[n] - hxm * b1[n] - hym * b2[n];
-        gn[n] = hvec[n] - hxn * c1[n] - hyn * c2[n];
+        const vd gm = hv[n] - hxm * b1[n] - hym * b2[n];
+        gn[n] = hv[n] - hxn * c1[n] - hyn * c2[n];
         qd[0] += gm * vl[n][0];
         qd[1] += gm * vl[n][1];
         qd[2] += gm * vl[n][2];
@@ -374,32 +396,33 @@ void kernel(ShellBlock& b, const ShellMaterial& sm, const ShellKernelArgs& a, si
       // Stiffnesses of the membrane, transverse and rotation modes, scaled like the plate they
       // stand in for (membrane E t, plate bending E t^3 / 12); the viscous form uses the same
       // stiffness times the element's wave transit time sqrt(A) / c.
-      const double km = qh * E * t * an * bb / 8.0, kw = qh * ks * G * t * t * t * bb / 12.0,
-                   kr = qh * E * t * t * t * an * bb / 192.0;
-      const double kk[5] = {km, km, kw, kr, kr};
-      double* st = &b.hg[5 * e];
-      double hgf[5];
-      if (stiff_hg) {
-        double wsum = 0;
+      const vd t3bb = t * t * t * bb;
+      const vd km = (k.qh * k.E / 8.0) * t * an * bb, kw = (k.qh * ks * k.G / 12.0) * t3bb,
+               kr = (k.qh * k.E / 192.0) * t3bb * an;
+      const vd kk[5] = {km, km, kw, kr, kr};
+      vd st[5], hgf[5];
+      load_records(b.hg.data(), 5, idx, contiguous, st);
+      if (k.stiff_hg) {
         for (int m = 0; m < 5; ++m) {
-          const double inc = kk[m] * dt * qd[m];
+          const vd inc = kk[m] * dt * qd[m];
           hgf[m] = st[m] + inc;
-          wsum += (st[m] + 0.5 * inc) * qd[m] * dt;
-          st[m] = hgf[m];
+          d_hourglass += (st[m] + 0.5 * inc) * qd[m] * dt;
         }
-        b.d_hourglass[e] = wsum;
       } else {
-        double p_after = 0, p_before = 0;
+        const vd hp = load_lanes(b.hg_power.data(), idx, contiguous);
+        vd p_after = {}, p_before = {};
         for (int m = 0; m < 5; ++m) p_after += st[m] * qd[m];
-        b.d_hourglass[e] = 0.25 * (a.dt_prev2 + dt) * (b.hg_power[e] + p_after);
-        const double tv = std::sqrt(an) / c_wave;
+        d_hourglass = (0.25 * (k.dt_prev2 + dt)) * (hp + p_after);
+        const vd tv = vsqrt(an) * (1.0 / k.c_wave);
         for (int m = 0; m < 5; ++m) {
           hgf[m] = kk[m] * tv * qd[m];
-          st[m] = hgf[m];
           p_before += hgf[m] * qd[m];
         }
-        b.hg_power[e] = p_before;
+        // An eroding element keeps its hourglass state.
+        store_lanes(b.hg_power.data(), idx, nl, contiguous, eroded ? hp : p_before);
       }
+      for (int m = 0; m < 5; ++m) st[m] = eroded ? st[m] : hgf[m];
+      store_records(b.hg.data(), 5, idx, nl, contiguous, st);
       for (int n = 0; n < 4; ++n) {
         fl[n][0] += hgf[0] * gn[n];
         fl[n][1] += hgf[1] * gn[n];
@@ -407,19 +430,88 @@ void kernel(ShellBlock& b, const ShellMaterial& sm, const ShellKernelArgs& a, si
         ml[n][0] += hgf[3] * gn[n];
         ml[n][1] += hgf[4] * gn[n];
       }
-    } else {
-      b.d_hourglass[e] = 0.0;
     }
-    if (NN == 4) project_forces(xn, yn, zn, fl, ml);
-    for (int n = 0; n < NN; ++n) {
-      for (int i = 0; i < 3; ++i) {
-        out[6 * n + i] = en[0][i] * fl[n][0] + en[1][i] * fl[n][1] + en[2][i] * fl[n][2];
-        out[6 * n + 3 + i] = en[0][i] * ml[n][0] + en[1][i] * ml[n][1];
+    project_forces(xn, yn, zn, fl, ml);
+  }
+  vd out[24];
+  for (int n = 0; n < NN; ++n)
+    for (int i = 0; i < 3; ++i) {
+      out[6 * n + i] = en[0][i] * fl[n][0] + en[1][i] * fl[n][1] + en[2][i] * fl[n][2];
+      out[6 * n + 3 + i] = en[0][i] * ml[n][0] + en[1][i] * ml[n][1];
+    }
+  for (int c = 6 * NN; c < 24; ++c) out[c] = vd{};
+  const vd mf = load_lanes(b.mass_factor.data(), idx, contiguous);
+  vd dts = stable_step(an, max_side(p, NN), NN == 3, k.c_wave) * vsqrt(mf);
+  if constexpr (Plastic) {
+    for (int c = 0; c < 24; ++c) out[c] = eroded ? vd{} : out[c];
+    dts = eroded ? splat(1e30) : dts;
+    d_hourglass = eroded ? vd{} : d_hourglass;
+  }
+  store_records(slots + 24 * b.offset, 24, idx, nl, contiguous, out);
+  store_lanes(b.dt_stable.data(), idx, nl, contiguous, dts);
+  store_lanes(b.d_hourglass.data(), idx, nl, contiguous, d_hourglass);
+  if constexpr (Plastic)
+    if (any(eroded))
+      for (int l = 0; l < nl; ++l)
+        if (eroded[l]) {
+          const size_t e = idx[l];
+          b.alive[e] = 0;
+          std::fill(&b.stress[5 * nip * e], &b.stress[5 * nip * (e + 1)], 0.0);
+        }
+}
+
+template <int NN, bool Plastic>
+void kernel(ShellBlock& b, const ShellMaterial& sm, const ShellKernelArgs& a, size_t begin,
+            size_t end, double* slots) {
+  const Material& mat = *sm.mat;
+  BlockConsts k;
+  k.E = mat.youngs;
+  k.nu = mat.poisson;
+  k.G = mat.shear_modulus();
+  k.c_wave = std::sqrt(mat.youngs / ((1.0 - mat.poisson) * mat.density));
+  k.dt = a.dt_prev;
+  k.dt_prev2 = a.dt_prev2;
+  k.zfac = (1.0 - 2.0 * mat.poisson) / mat.youngs;
+  k.qh = NN == 4 ? b.hourglass.coefficient : 0.0;
+  k.fail = Plastic ? sm.fail : 0.0;
+  k.stiff_hg = b.hourglass.form == HourglassForm::stiffness;
+  k.rate = Plastic && sm.law.cs_c > 0;
+  k.nip = b.nip;
+  for (int i = 0; i < kShellMaxPoints; ++i) {
+    k.zf[i] = 0.5 * b.zeta[i];
+    k.wk[i] = b.weight[i];
+  }
+  // Eroded elements drop out of the batches; the others fill them in index order.
+  size_t idx[kLanes];
+  int nl = 0;
+  for (size_t e = begin; e < end; ++e) {
+    if (!b.alive[e]) {
+      double* out = slots + 24 * (b.offset + e);
+      std::fill(out, out + 24, 0.0);
+      b.d_internal[e] = b.d_hourglass[e] = 0.0;
+      b.dt_stable[e] = 1e30;
+      continue;
+    }
+    idx[nl++] = e;
+    if (nl == kLanes) {
+      // The next batch's stress records and force slots: streams the hardware prefetcher is
+      // slow to follow among the many a batch touches (measured: 10 to 15 % faster).
+      const size_t ahead = e + 1;
+      if (ahead + kLanes <= end) {
+        const char* sp = reinterpret_cast<const char*>(&b.stress[5 * k.nip * ahead]);
+        for (size_t o = 0; o < sizeof(double) * kLanes * 5 * k.nip; o += 64)
+          __builtin_prefetch(sp + o);
+        if (Plastic) __builtin_prefetch(&b.plastic_strain[k.nip * ahead]);
+        const char* fp = reinterpret_cast<const char*>(slots + 24 * (b.offset + ahead));
+        for (size_t o = 0; o < sizeof(double) * kLanes * 24; o += 64) __builtin_prefetch(fp + o, 1);
       }
+      shell_batch<NN, Plastic>(b, sm, k, a, idx, nl, slots);
+      nl = 0;
     }
-    if (NN == 3) std::fill(out + 18, out + 24, 0.0);
-    b.dt_stable[e] =
-        stable_step(an, max_side(p, NN), NN == 3, c_wave) * std::sqrt(b.mass_factor[e]);
+  }
+  if (nl > 0) {
+    for (int l = nl; l < kLanes; ++l) idx[l] = idx[0];
+    shell_batch<NN, Plastic>(b, sm, k, a, idx, nl, slots);
   }
 }
 
@@ -427,10 +519,17 @@ void kernel(ShellBlock& b, const ShellMaterial& sm, const ShellKernelArgs& a, si
 
 void shell_forces(ShellBlock& b, const ShellMaterial& m, const ShellKernelArgs& a, size_t begin,
                   size_t end, double* slots) {
-  if (b.triangle)
-    kernel<3>(b, m, a, begin, end, slots);
-  else
-    kernel<4>(b, m, a, begin, end, slots);
+  if (b.triangle) {
+    if (m.plastic)
+      kernel<3, true>(b, m, a, begin, end, slots);
+    else
+      kernel<3, false>(b, m, a, begin, end, slots);
+  } else {
+    if (m.plastic)
+      kernel<4, true>(b, m, a, begin, end, slots);
+    else
+      kernel<4, false>(b, m, a, begin, end, slots);
+  }
 }
 
 double shell_area(const double px[4], const double py[4], const double pz[4], bool triangle) {

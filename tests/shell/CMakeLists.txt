@@ -1,3 +1,4 @@
 legsim_test(test_shell
-  SOURCES test_shell_element.cpp test_shell_dynamics.cpp test_foam.cpp test_shell_input.cpp
+  SOURCES test_shell_element.cpp test_shell_kernel.cpp test_shell_dynamics.cpp test_foam.cpp
+    test_shell_input.cpp
   LIBS legsim_engine legsim_io)

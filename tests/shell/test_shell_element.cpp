@@ -318,3 +318,95 @@ TEST(ShellPlasticity, FullyPlasticStripCarriesSigmaYTSquaredOverFour) {
   EXPECT_NEAR(mxx, mp, 0.01 * mp);
   EXPECT_NEAR(myy, 0.0, 0.02 * mp);
 }
+
+namespace {
+
+// Reference plane-stress return (Simo & Taylor 1986, the same consistency condition solved
+// independently): bisection in long double on F(dgamma) = q(dgamma) - k sigma_y(ep + 2/3 dgamma
+// q(dgamma)), with q from the closed-form stress of the plane-stress projection, and the yield
+// stress from PlaneStressJ2::yield (Curve::eval_extrapolated for tabulated hardening).
+double reference_return(const PlaneStressJ2& law, double s[3], double& ep, double k) {
+  using ld = long double;
+  const ld sa = ld(s[0]) + s[1], sb = ld(s[1]) - s[0], sc = s[2];
+  const ld A = sa * sa / 6, B = sb * sb / 2 + 2 * sc * sc;
+  const ld ea = ld(law.E) / (3 * (1 - ld(law.nu))), g2 = 2 * ld(law.G);
+  auto q_of = [&](ld dg) {
+    const ld fa = 1 / (1 + ea * dg), fb = 1 / (1 + g2 * dg);
+    return std::sqrt(1.5L * (A * fa * fa + B * fb * fb));
+  };
+  auto F = [&](ld dg) {
+    const ld q = q_of(dg);
+    return q - k * ld(law.yield(static_cast<double>(ep + 2 * dg * q / 3)));
+  };
+  if (!(F(0) > 0)) return 0.0;
+  ld lo = 0, hi = 1e-12L;
+  while (F(hi) > 0) hi *= 2;
+  for (int it = 0; it < 200; ++it) {
+    const ld mid = (lo + hi) / 2;
+    (F(mid) > 0 ? lo : hi) = mid;
+  }
+  const ld dg = (lo + hi) / 2;
+  const ld fa = 1 / (1 + ea * dg), fb = 1 / (1 + g2 * dg);
+  s[0] = static_cast<double>((sa * fa - sb * fb) / 2);
+  s[1] = static_cast<double>((sa * fa + sb * fb) / 2);
+  s[2] = static_cast<double>(sc * fb);
+  const double dep = static_cast<double>(2 * dg * q_of(dg) / 3);
+  ep += dep;
+  return dep;
+}
+
+// Drives one material through random strain increments (1e-6 to 3e-2, mixed membrane and shear)
+// and checks every fast return against the reference to 1e-8 relative.
+void compare_with_reference(const PlaneStressJ2& law, double k, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), mag(-6.0, std::log10(3e-2));
+  double s[3] = {0, 0, 0}, ep = 0;
+  int yielded = 0;
+  for (int n = 0; n < 2000; ++n) {
+    if (n % 40 == 0) {  // restart from the virgin state: the early segments see crossings
+      s[0] = s[1] = s[2] = 0;
+      ep = 0;
+    }
+    const double m = std::pow(10.0, mag(rng));
+    const double de[3] = {m * u(rng), m * u(rng), m * u(rng)};
+    law.elastic(de, s);
+    double sr[3] = {s[0], s[1], s[2]}, er = ep;
+    const double dep_ref = reference_return(law, sr, er, k);
+    const double dep = law.return_map(s, ep, k);
+    const double scale = std::max(von_mises_plane(sr), law.sigma_y0);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(s[c], sr[c], 1e-8 * scale) << "step " << n;
+    EXPECT_NEAR(dep, dep_ref, 1e-8 * dep_ref + 1e-12 * law.sigma_y0 / law.E) << "step " << n;
+    EXPECT_NEAR(ep, er, 1e-8 * er + 1e-12 * law.sigma_y0 / law.E) << "step " << n;
+    yielded += dep_ref > 0;
+    ep = er;  // continue from the reference state so that both see the same history
+    std::copy(sr, sr + 3, s);
+  }
+  EXPECT_GT(yielded, 500);  // the comparison exercised the plastic return
+}
+
+}  // namespace
+
+// The fast return (Newton on the square-root-free consistency function in the eigenbasis of P,
+// one hardening segment at a time) against the reference bisection, for linear hardening, no
+// hardening, a rate factor, and a tabulated curve whose segments the increments cross.
+TEST(PlaneStressJ2, FastReturnMatchesBisectionReference) {
+  Material mat;
+  mat.youngs = 200e9;
+  mat.poisson = 0.3;
+  mat.yield_stress = 300e6;
+  mat.tangent_modulus = 2e9;
+  compare_with_reference(PlaneStressJ2(mat, nullptr), 1.0, 1);
+  compare_with_reference(PlaneStressJ2(mat, nullptr), 1.7, 2);  // Cowper-Symonds factor
+  mat.tangent_modulus = 0;
+  compare_with_reference(PlaneStressJ2(mat, nullptr), 1.0, 3);
+  // Steep then saturating, with a mildly softening segment; the abscissae are close enough that
+  // large increments cross several segments in one return.
+  Curve c;
+  c.x = {0.0, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1};
+  c.y = {300e6, 340e6, 370e6, 390e6, 400e6, 398e6, 410e6};
+  mat.tangent_modulus = 0;
+  PlaneStressJ2 tab(mat, &c);
+  EXPECT_EQ(tab.yield(0.0), 300e6);
+  compare_with_reference(tab, 1.0, 4);
+  compare_with_reference(tab, 1.3, 5);
+}

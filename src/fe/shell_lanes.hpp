@@ -1,0 +1,147 @@
+#pragma once
+// Lanes for the shell kernels: kLanes elements (or integration points) side by side in one
+// GCC/Clang vector, so that each arithmetic statement is one vector instruction (AVX-512 with
+// -march=native; narrower units split it). Every lane runs the same instruction sequence and no
+// lane's value depends on another's, so an element's result does not depend on which elements
+// share its batch: the bits are the same for any thread count and any batch composition.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace legsim {
+
+inline constexpr int kLanes = 8;
+
+typedef double vd __attribute__((vector_size(kLanes * sizeof(double))));
+typedef int64_t vmask __attribute__((vector_size(kLanes * sizeof(int64_t))));  // 0 or -1
+
+inline vd splat(double x) {
+  return vd{} + x;
+}
+
+inline vd vsqrt(vd a) {
+  vd r;
+  for (int l = 0; l < kLanes; ++l) r[l] = std::sqrt(a[l]);
+  return r;
+}
+
+inline vd vmin(vd a, vd b) {
+  return a < b ? a : b;
+}
+inline vd vmax(vd a, vd b) {
+  return a > b ? a : b;
+}
+inline vd vabs(vd a) {
+  return a < 0 ? -a : a;
+}
+
+// The same names for one value, for code written once for both.
+inline double vsqrt(double a) {
+  return std::sqrt(a);
+}
+inline double vmax(double a, double b) {
+  return a > b ? a : b;
+}
+
+inline bool any(vmask m) {
+  int64_t r = 0;
+  for (int l = 0; l < kLanes; ++l) r |= m[l];
+  return r != 0;
+}
+
+// Lane l of the result is base[off[l]].
+inline vd gather(const double* base, const int64_t (&off)[kLanes]) {
+#if defined(__AVX512F__)
+  if constexpr (kLanes == 8) {
+    __m512i o;
+    std::memcpy(&o, off, sizeof(o));
+    // The masked form with an explicit source: the plain one starts from an undefined register.
+    return (vd)_mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0xff, o, base, 8);
+  }
+#endif
+  vd r;
+  for (int l = 0; l < kLanes; ++l) r[l] = base[off[l]];
+  return r;
+}
+
+inline vd load_unaligned(const double* p) {
+  vd r;
+  std::memcpy(&r, p, sizeof(r));
+  return r;
+}
+inline void store_unaligned(double* p, vd v) {
+  std::memcpy(p, &v, sizeof(v));
+}
+
+// In-place transpose of an 8 x 8 block held as 8 rows (three stages of pairwise interleaves).
+inline void transpose8(vd r[8]) {
+  static_assert(kLanes == 8);
+  vd t[8], u[8];
+  for (int i = 0; i < 8; i += 2) {
+    t[i] = __builtin_shufflevector(r[i], r[i + 1], 0, 8, 2, 10, 4, 12, 6, 14);
+    t[i + 1] = __builtin_shufflevector(r[i], r[i + 1], 1, 9, 3, 11, 5, 13, 7, 15);
+  }
+  for (int i = 0; i < 8; i += 4)
+    for (int j = 0; j < 2; ++j) {
+      u[i + j] = __builtin_shufflevector(t[i + j], t[i + j + 2], 0, 1, 8, 9, 4, 5, 12, 13);
+      u[i + j + 2] = __builtin_shufflevector(t[i + j], t[i + j + 2], 2, 3, 10, 11, 6, 7, 14, 15);
+    }
+  for (int j = 0; j < 4; ++j) {
+    r[j] = __builtin_shufflevector(u[j], u[j + 4], 0, 1, 2, 3, 8, 9, 10, 11);
+    r[j + 4] = __builtin_shufflevector(u[j], u[j + 4], 4, 5, 6, 7, 12, 13, 14, 15);
+  }
+}
+
+// Records of n doubles, one per lane at base + n * idx[l]: out[c][l] is field c of lane l's
+// record. `contiguous`: idx[l] = idx[0] + l, so the batch's records are one block of memory,
+// read in 8 x 8 tiles and transposed in registers.
+inline void load_records(const double* base, int n, const size_t (&idx)[kLanes], bool contiguous,
+                         vd* out) {
+  int c0 = 0;
+  if (kLanes == 8 && contiguous) {
+    const double* blk = base + static_cast<size_t>(n) * idx[0];
+    for (; c0 + 8 <= n; c0 += 8) {
+      vd r[8];
+      for (int l = 0; l < 8; ++l) r[l] = load_unaligned(blk + n * l + c0);
+      transpose8(r);
+      for (int j = 0; j < 8; ++j) out[c0 + j] = r[j];
+    }
+  }
+  for (int c = c0; c < n; ++c)
+    for (int l = 0; l < kLanes; ++l) out[c][l] = base[static_cast<size_t>(n) * idx[l] + c];
+}
+
+// One double per lane: arr[idx[l]].
+inline vd load_lanes(const double* arr, const size_t (&idx)[kLanes], bool contiguous) {
+  if (contiguous) return load_unaligned(arr + idx[0]);
+  vd r;
+  for (int l = 0; l < kLanes; ++l) r[l] = arr[idx[l]];
+  return r;
+}
+inline void store_lanes(double* arr, const size_t (&idx)[kLanes], int nl, bool contiguous, vd v) {
+  if (contiguous && nl == kLanes) return store_unaligned(arr + idx[0], v);
+  for (int l = 0; l < nl; ++l) arr[idx[l]] = v[l];
+}
+
+// The inverse of load_records for the first nl lanes.
+inline void store_records(double* base, int n, const size_t (&idx)[kLanes], int nl, bool contiguous,
+                          const vd* in) {
+  int c0 = 0;
+  if (kLanes == 8 && contiguous && nl == kLanes) {
+    double* blk = base + static_cast<size_t>(n) * idx[0];
+    for (; c0 + 8 <= n; c0 += 8) {
+      vd r[8];
+      for (int j = 0; j < 8; ++j) r[j] = in[c0 + j];
+      transpose8(r);
+      for (int l = 0; l < 8; ++l) store_unaligned(blk + n * l + c0, r[l]);
+    }
+  }
+  for (int l = 0; l < nl; ++l)
+    for (int c = c0; c < n; ++c) base[static_cast<size_t>(n) * idx[l] + c] = in[c][l];
+}
+
+}  // namespace legsim
