@@ -1,7 +1,8 @@
 // The solid element force loop: nanoseconds per hexahedron per cycle on about 50,000 elements,
-// elastic and elastic-plastic (every element yielding), 1 and 2 threads. The figure reported is
-// the element kernel alone (kinematics, material, hourglass, force slots); BM_HexCycle adds the
-// rest of the cycle (assembly, velocity and position updates, energies).
+// elastic and elastic-plastic (every element yielding; stiffness and viscous hourglass control),
+// 1 and 2 threads. The figure reported is the element kernel alone (kinematics, material,
+// hourglass, force slots); BM_HexCycle adds the rest of the cycle (assembly, velocity and
+// position updates, energies).
 #include <benchmark/benchmark.h>
 #ifdef _OPENMP
 #include <omp.h>
@@ -18,7 +19,7 @@ using namespace legsim;
 
 namespace {
 
-Model block(bool plastic) {
+Model block(bool plastic, HourglassForm form = HourglassForm::stiffness) {
   const int n = 37;  // 37^3 = 50,653 elements
   Model m;
   const double h = 1e-3;
@@ -63,23 +64,24 @@ Model block(bool plastic) {
     m.initial_velocities.push_back(iv);
   }
   m.controls.end_time = 1;
-  m.controls.hourglass = {HourglassForm::stiffness, 0.05};
+  m.controls.hourglass = {form, form == HourglassForm::stiffness ? 0.05 : 0.1};
   m.controls.energy_ratio_min = 0.0;
   m.controls.energy_ratio_max = 1e9;
   m.finalize();
   return m;
 }
 
-void run_kernel(benchmark::State& st, bool plastic) {
+void run_kernel(benchmark::State& st, bool plastic, HourglassForm form) {
 #ifdef _OPENMP
   omp_set_num_threads(static_cast<int>(st.range(0)));
 #endif
-  static Model me = block(false), mp = block(true);
-  Solver s(plastic ? mp : me);
+  static Model me = block(false), mp = block(true), mpv = block(true, HourglassForm::viscous);
+  const Model& m = !plastic ? me : form == HourglassForm::stiffness ? mp : mpv;
+  Solver s(m);
   s.cycle();  // stresses in place, yielding begun
   State& state = s.state();
   HexBlock& b = state.hex_blocks[0];
-  HexMaterial hm{&(plastic ? mp : me).materials[0], nullptr};
+  HexMaterial hm{&m.materials[0], nullptr};
   HexKernelArgs a{state.x.data(),
                   state.y.data(),
                   state.z.data(),
@@ -111,10 +113,14 @@ void run_kernel(benchmark::State& st, bool plastic) {
 }
 
 void BM_HexKernelElastic(benchmark::State& st) {
-  run_kernel(st, false);
+  run_kernel(st, false, HourglassForm::stiffness);
 }
 void BM_HexKernelPlastic(benchmark::State& st) {
-  run_kernel(st, true);
+  run_kernel(st, true, HourglassForm::stiffness);
+}
+// The viscous hourglass form (the default of a part without an HGID).
+void BM_HexKernelPlasticViscous(benchmark::State& st) {
+  run_kernel(st, true, HourglassForm::viscous);
 }
 
 void BM_HexCycle(benchmark::State& st) {
@@ -144,6 +150,12 @@ BENCHMARK(BM_HexKernelElastic)
     ->UseRealTime()
     ->ComputeStatistics("min", fastest);
 BENCHMARK(BM_HexKernelPlastic)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_HexKernelPlasticViscous)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)

@@ -143,6 +143,24 @@ inline dlanes vsqrt(dlanes a) {
   for (int l = 0; l < W; ++l) a[l] = std::sqrt(a[l]);
   return a;
 }
+// Cube root of x > 0 (0 where x <= 0), within 1e-15 for 1e-200 < x < 1e200: the libm call per
+// lane cost the viscous hourglass form a fifth of the kernel. The exponent divided by three
+// (with the bias of Kahan's cbrt, good to 5 bits) starts three Halley steps, each of which about
+// triples the number of correct bits.
+inline dlanes vcbrt(dlanes x) {
+  typedef long long ilanes __attribute__((vector_size(kVecBytes)));
+  ilanes bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  const dlanes third = __builtin_convertvector(bits, dlanes) * (1.0 / 3.0);
+  const ilanes guess = __builtin_convertvector(third, ilanes) + (0x2A9F7893LL << 32);
+  dlanes y;
+  std::memcpy(&y, &guess, sizeof y);
+  for (int it = 0; it < 3; ++it) {
+    const dlanes y3 = y * y * y;
+    y = y * (y3 + 2.0 * x) / (2.0 * y3 + x);
+  }
+  return x > splat(0.0) ? y : splat(0.0);
+}
 // Lane l from p[idx[l]].
 template <size_t... L>
 inline dlanes gather_impl(const double* p, const size_t* idx, std::index_sequence<L...>) {
@@ -433,12 +451,8 @@ void hex_batch(const BlockView& b, const KernelConsts& k, const HexKernelArgs& a
       for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i) p_after += st[m][i] * qd[m][i];
       store(b.d_hourglass, (0.25 * (a.dt_prev2 + dt)) * (load(b.hg_power) + p_after));
-      dlanes cb;
-      for (int l = 0; l < W; ++l) {
-        const double v = vn[l] > 0 ? vn[l] : 0.0;
-        cb[l] = std::cbrt(v * v);
-      }
-      const dlanes cv = (0.25 * k.qh * k.c_wave) * rho * cb;
+      const dlanes c13 = vcbrt(vn);
+      const dlanes cv = (0.25 * k.qh * k.c_wave) * rho * (c13 * c13);
       dlanes p_before = zero;
       for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i) {
