@@ -127,6 +127,8 @@ plantar_tissue:
   unloading_modulus: {value: 0.009e6, source: "thesis: 0.009 MPa"}
   hysteresis_slope: {value: 90.0e6, source: "thesis: 90 MPa"}
   heel_stiffness_factor: {value: 4.0, source: "Ledoux 1999: subcalcaneal peak forces up to 4x the rest of the sole"}
+  # Stiffness-form hourglass control on the loading tangent (fe/foam.hpp).
+  hourglass_coefficient: {value: 0.05, source: "crash practice for soft foams (LS-DYNA IHQ 4-5 with QM 0.03-0.05): placeholder"}
 
 contacts:
   # law: soft (LS-DYNA SOFT = 1: k = 0.1 m / dt0^2 per node) or thesis (the MADYMO law below,

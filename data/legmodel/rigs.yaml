@@ -18,6 +18,7 @@ uva:
     source: "placeholder (flexible polyurethane foam shape, medium density)"
   foam_unloading_scale: {value: 0.2, source: "placeholder: unloading at 20 % of the loading stress (LS-DYNA 057 HU)"}
   foam_hysteresis_slope_factor: {value: 2.0, source: "legsim choice: hysteresis slope = 2 x the steepest loading slope"}
+  foam_hourglass_coefficient: {value: 0.05, source: "crash practice for foams: stiffness form, QM 0.05 (placeholder)"}
   foam_density: {value: 60.0, source: "placeholder (flexible PU foam, 30-80 kg/m^3)"}
   footplate_mass: {value: 0.5, source: "placeholder (the plate in front of the load cell; the piston behind it is driven by the pulse)"}
   kneeplate_mass: {value: 2.0, source: "placeholder"}

@@ -254,11 +254,12 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) h[6 + 3 * i + k] = nv[i][k];
     const double J = vn / b.volume0[e];
-    double sp[3], tangent = 0;
+    double sp[3], tangent = 0, hg_modulus = 0;
     for (int i = 0; i < 3; ++i) {
       const double lam = std::sqrt(std::max(lam2[i], 0.0));
       const double eps = 1.0 - lam;
       const double pc = law.update(h[2 * i], h[2 * i + 1], eps, tangent);
+      hg_modulus = std::max(hg_modulus, law.hourglass_modulus(eps));
       h[2 * i + 1] = eps;
       sp[i] = -pc * lam / J;  // Cauchy, tension positive
     }
@@ -335,8 +336,8 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
         double bb = 0;
         for (int i = 0; i < 3; ++i)
           for (int n = 0; n < 8; ++n) bb += bn[i][n] * bn[i][n];
-        // With the current tangent: the compacted foam's hourglass modes stiffen with it.
-        const double k = qh * tangent * vn * bb / 24.0;
+        // With the current loading tangent: the compacted foam's hourglass modes stiffen with it.
+        const double k = qh * hg_modulus * vn * bb / 24.0;
         double w = 0;
         for (int m = 0; m < 4; ++m)
           for (int i = 0; i < 3; ++i) {

@@ -14,6 +14,7 @@
 // stress HS (1 - ec) ((1 - ec) / (1 - eps) - 1) grows without bound as eps -> 1 (a volume floor:
 // the element cannot be crushed flat or turned inside out in compression), continuous with
 // slope HS at ec. Optional viscous stress eta * D (D the rate of deformation).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -50,6 +51,13 @@ struct FoamLaw {
     if (e <= ec) return 0.0;
     const double r = (1 - ec) / (1 - std::min(e, 0.999999));
     return slope * r * r;
+  }
+  // Modulus for the stiffness hourglass control: the loading tangent (with the lock-up), not the
+  // hysteresis slope, which is 100 times stiffer for the thesis tissue and would lock the mesh.
+  double hourglass_modulus(double e) const {
+    if (e <= 0) return tension_modulus;
+    const double load = loading ? loading->slope(e) : k_load;
+    return std::max({load, tension_modulus, lockup_tangent(e)});
   }
   // New stress from the previous (stress, strain) of the hysteresis part and the new strain;
   // `tangent` receives the largest slope in play (for the stable step).

@@ -53,6 +53,13 @@ const Segment kSegments[] = {
     {"flesh", {"plantar_tissue"}},
 };
 
+double d_hourglass(const DataTree& d, const std::string& key) {
+  const double q = d.num(key);
+  if (!(q > 0 && q <= 0.15))
+    throw InputError(fmt::format("{}: {} must be in (0, 0.15] (got {})", d.file, key, q));
+  return q;
+}
+
 void define_materials(Model& m, const LegHandles& h, const anatomy::AnatomyParams& ap) {
   const DataTree& d = h.data;
   const double nu = d.num("bones.poisson_ratio"), et = d.num("bones.tangent_ratio");
@@ -428,6 +435,12 @@ LegHandles build_leg(Model& m, const LegOptions& opt) {
   h.data = load_data("leg-model.yaml", opt.data_overrides);
   define_materials(m, h, ap);
   tune_masses(m, h);
+  // The soft tissue's hourglass control: the stiffness form with a small coefficient (crash
+  // practice for soft foams); the viscous default took 40 % of the internal energy in trl-toe-4.
+  for (auto& p : m.parts)
+    if (p.name == "plantar_tissue")
+      p.hourglass = HourglassControl{HourglassForm::stiffness,
+                                     d_hourglass(h.data, "plantar_tissue.hourglass_coefficient")};
   define_forefoot(m, h, opt.side);
   define_ligaments(m, h);
   define_muscles(m, h);

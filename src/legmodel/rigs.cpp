@@ -333,6 +333,9 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   const Material foam = foam_material(rig, m);
   const int64_t foot_foam = ids::rig_parts, knee_foam = ids::rig_parts + 1;
   add_part(m, foot_foam, "footplate_foam", foam);
+  const HourglassControl pad_hg{HourglassForm::stiffness,
+                                rig.num("uva.foam_hourglass_coefficient")};
+  m.parts.back().hourglass = pad_hg;
   const Vec3 fo{foot.lo.x - 0.02, foot.lo.y - 0.02, foot.hi.z + gap};
   const Vec3 fs{foot.size().x + 0.04, foot.size().y + 0.04, pad};
   const int layers =
@@ -419,6 +422,7 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   // Knee plate: 25.4 mm foam over the femoral condyles, locked to ground (its joint reaction is the
   // knee load cell).
   add_part(m, knee_foam, "kneeplate_foam", foam);
+  m.parts.back().hourglass = pad_hg;
   std::vector<int32_t> fem = part_nodes(m, leg.map.part_id.at("femur_cortical"));
   const Vec3 knee = leg.centroid("landmark_tibial_plateau_centre");
   std::vector<int32_t> near;
@@ -529,10 +533,15 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
     derived(m, std::string("footplate_") + c, c[0] == 'F' ? "N" : "N m",
             "footplate joint reaction (load cell behind the plate), global axes",
             {{std::string("joint100_") + c, 1.0}}, 600);
-  for (const char* c : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"})
+  // Knee plate load cell: the plate joint's reaction, global axes, with Fz as the compression the
+  // leg puts on the plate (positive, as the test's initial knee plate force).
+  for (const char* c : {"Fx", "Fy", "Fz", "Mx", "My", "Mz"}) {
+    const bool fz = std::string(c) == "Fz";
     derived(m, std::string("kneeplate_") + c, c[0] == 'F' ? "N" : "N m",
-            "knee plate joint reaction (its load cell), global axes",
-            {{std::string("joint101_") + c, 1.0}}, 600);
+            fz ? "knee plate load cell, compression positive"
+               : "knee plate joint reaction (its load cell), global axes",
+            {{std::string("joint101_") + c, fz ? -1.0 : 1.0}}, 600);
+  }
   m.title = fmt::format(
       "UVa axial impact, test {}{}", opt.test,
       rot != 0 ? fmt::format(", footplate turned {:.0f} deg", opt.plate_rotation_deg) : "");
