@@ -5,6 +5,7 @@
 // forces, as the shell component does it). The thread argument sets the OpenMP threads.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 #ifdef _OPENMP
@@ -187,10 +188,29 @@ void BM_PlaneStressJ2Elastic(benchmark::State& state) {
   j2_update(state, false);
 }
 
+// On a shared machine the least of the repetitions is the closest to the code's own speed.
+double fastest(const std::vector<double>& v) {
+  return *std::min_element(v.begin(), v.end());
+}
+
 }  // namespace
 
-BENCHMARK(BM_ShellForceLoopElastic)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ShellForceLoopPlastic)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlaneStressJ2Yielding)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PlaneStressJ2Elastic)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShellForceLoopElastic)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_ShellForceLoopPlastic)
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_PlaneStressJ2Yielding)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_PlaneStressJ2Elastic)
+    ->Unit(benchmark::kMillisecond)
+    ->ComputeStatistics("min", fastest);
 BENCHMARK_MAIN();

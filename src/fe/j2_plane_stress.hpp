@@ -134,8 +134,11 @@ struct PlaneStressJ2 {
 
 inline void PlaneStressJ2::return_group(int n, vd* s, int stride, vd* ep, const vd* k) const {
   constexpr int NG = kMaxGroup;
+  // Per point of the group. dg and dep are set on a point's first pass; points without a
+  // yielding lane never read them.
   vd sa[NG], sb[NG], A[NG], B[NG], c[NG], h[NG], end[NG];
-  vmask yielding[NG];
+  vd qt[NG], dg[NG], dep[NG], lo[NG], hi[NG], a[NG];
+  vmask yielding[NG], open[NG], active[NG];
   size_t seg[NG][kLanes];
   bool any_yielding = false;
   for (int j = 0; j < n; ++j) {
@@ -157,18 +160,12 @@ inline void PlaneStressJ2::return_group(int n, vd* s, int stride, vd* ep, const 
         h[j][l] = b0;
         end[j][l] = c0;
       }
-    yielding[j] = 1.5 * (A[j] + B[j]) > c[j] * c[j];
-    any_yielding = any_yielding || any(yielding[j]);
+    const vmask y = 1.5 * (A[j] + B[j]) > c[j] * c[j];
+    yielding[j] = y;
+    open[j] = y;
+    any_yielding = any_yielding || any(y);
   }
   if (!any_yielding) return;
-
-  vd qt[NG], dg[NG], dep[NG], lo[NG], hi[NG], a[NG];
-  vmask open[NG], active[NG];
-  for (int j = 0; j < n; ++j) {
-    qt[j] = vsqrt(1.5 * (A[j] + B[j]));
-    open[j] = yielding[j];
-    dg[j] = dep[j] = vd{};
-  }
   // Each pass after the first moves lanes one segment on; the last segment has no end.
   for (int pass = 0;; ++pass) {
     bool any_active = false;
@@ -178,6 +175,7 @@ inline void PlaneStressJ2::return_group(int n, vd* s, int stride, vd* ep, const 
         continue;
       }
       a[j] = (2.0 / 3.0) * k[j] * h[j];
+      if (pass == 0) qt[j] = vsqrt(1.5 * (A[j] + B[j]));
       const vd over = qt[j] - c[j];
       // Bracket [0, hi] with f(0) > 0 >= f(hi): R >= k s_n for H >= 0 and xi <= q^2 / (1 + m
       // dgamma)^2 give hi = (q - k s_n) / (k s_n m); R has its pole at 1 / a. Softening
@@ -193,6 +191,7 @@ inline void PlaneStressJ2::return_group(int n, vd* s, int stride, vd* ep, const 
       if (pass == 0) {
         const vd AB = A[j] + B[j], kAB = A[j] * ea + B[j] * g2;
         dg[j] = over * AB / vmax(c[j] * kAB + qt[j] * a[j] * AB, 1e-3 * c[j] * kAB);
+        dep[j] = vd{};
       }
       dg[j] = open[j] & ~((dg[j] > lo[j]) & (dg[j] < hi[j])) ? 0.5 * hi[j] : dg[j];
       active[j] = open[j];
@@ -210,13 +209,19 @@ inline void PlaneStressJ2::return_group(int n, vd* s, int stride, vd* ep, const 
         const vd fa = ub * ur * inv, fb = ua * ur * inv, fr = uab * inv, R = cj * fr;
         const vd xa = A[j] * fa * fa, xb = B[j] * fb * fb, R2 = R * R;
         const vd f = 1.5 * (xa + xb) - R2;
-        const vd df = -3.0 * (xa * ea * fa + xb * g2 * fb) - 2.0 * R2 * aj * fr;
+        // f' and f'' in closed form: d/dg fa = -e_a fa^2, d/dg fb = -2G fb^2, d/dg fr = a fr^2.
+        const vd pa = ea * fa, pb = g2 * fb, pr = aj * fr;
+        const vd df = -3.0 * (xa * pa + xb * pb) - 2.0 * R2 * pr;
+        const vd ddf = 9.0 * (xa * pa * pa + xb * pb * pb) - 6.0 * R2 * pr * pr;
         lo[j] = f > 0 ? d : lo[j];
         hi[j] = f > 0 ? hi[j] : d;
-        vd next = d - f / df;
-        next = (next > lo[j]) & (next < hi[j]) ? next : 0.5 * (lo[j] + hi[j]);
-        // Quadratic convergence: a step below 1e-9 leaves an error near round-off.
-        const vmask more = active[j] & (vabs(next - d) > 1e-9 * next + 1e-14 / m_min);
+        // Halley's step (cubic convergence) for the price of Newton's one division.
+        vd next = d - 2.0 * f * df / (2.0 * df * df - f * ddf);
+        const vmask inside = (next >= lo[j]) & (next <= hi[j]);
+        next = inside ? next : 0.5 * (lo[j] + hi[j]);
+        // Cubic convergence: after a Halley step below 1e-6 the error is near round-off. (A
+        // bisection step says nothing about the error.)
+        const vmask more = active[j] & (~inside | (vabs(next - d) > 1e-6 * next + 1e-14 / m_min));
         dg[j] = active[j] ? next : d;
         active[j] = more;
         any_active = any_active || any(more);

@@ -246,10 +246,29 @@ void shell_batch(ShellBlock& b, const ShellMaterial& sm, const BlockConsts& k,
   bool contiguous = nl == kLanes;
   for (int l = 1; l < kLanes; ++l) contiguous = contiguous && idx[l] == idx[0] + l;
 
+  // Node numbers per corner: in a run of consecutive elements the batch's 32 connectivity
+  // entries are one block, picked apart in registers.
+  vmask corner[4];
+  if (contiguous && kLanes == 8) {
+    typedef int32_t v16i __attribute__((vector_size(16 * sizeof(int32_t))));
+    v16i lo, hi;
+    std::memcpy(&lo, &b.conn[4 * idx[0]], sizeof(lo));
+    std::memcpy(&hi, &b.conn[4 * idx[0] + 16], sizeof(hi));
+    corner[0] = __builtin_convertvector(
+        __builtin_shufflevector(lo, hi, 0, 4, 8, 12, 16, 20, 24, 28), vmask);
+    corner[1] = __builtin_convertvector(
+        __builtin_shufflevector(lo, hi, 1, 5, 9, 13, 17, 21, 25, 29), vmask);
+    corner[2] = __builtin_convertvector(
+        __builtin_shufflevector(lo, hi, 2, 6, 10, 14, 18, 22, 26, 30), vmask);
+    corner[3] = __builtin_convertvector(
+        __builtin_shufflevector(lo, hi, 3, 7, 11, 15, 19, 23, 27, 31), vmask);
+  } else {
+    for (int n = 0; n < 4; ++n)
+      for (int l = 0; l < kLanes; ++l) corner[n][l] = b.conn[4 * idx[l] + n];
+  }
   vd p[4][3], pm[4][3], v[4][3], w[4][3];
   for (int n = 0; n < NN; ++n) {
-    int64_t off[kLanes];
-    for (int l = 0; l < kLanes; ++l) off[l] = b.conn[4 * idx[l] + n];
+    const vmask off = corner[n];
     p[n][0] = gather(a.x, off);
     p[n][1] = gather(a.y, off);
     p[n][2] = gather(a.z, off);

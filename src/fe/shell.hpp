@@ -71,6 +71,8 @@ struct ShellKernelArgs {
 
 // Updates stresses to t(n) and writes 6 * nodes_per_element internal force/moment components of
 // each element [begin, end) to slots[24 * (offset + e) ...] (f_int: the force the element needs).
+// The alive elements go through in batches of kLanes (fe/shell_lanes.hpp), one per vector lane;
+// an element's bits do not depend on the batch it shares or on [begin, end).
 void shell_forces(ShellBlock& b, const ShellMaterial& m, const ShellKernelArgs& a, size_t begin,
                   size_t end, double* slots);
 

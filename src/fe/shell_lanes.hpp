@@ -18,6 +18,7 @@ inline constexpr int kLanes = 8;
 
 typedef double vd __attribute__((vector_size(kLanes * sizeof(double))));
 typedef int64_t vmask __attribute__((vector_size(kLanes * sizeof(int64_t))));  // 0 or -1
+static_assert(sizeof(size_t) == sizeof(int64_t));
 
 inline vd splat(double x) {
   return vd{} + x;
@@ -54,17 +55,21 @@ inline bool any(vmask m) {
 }
 
 // Lane l of the result is base[off[l]].
-inline vd gather(const double* base, const int64_t (&off)[kLanes]) {
+inline vd gather(const double* base, vmask off) {
 #if defined(__AVX512F__)
-  if constexpr (kLanes == 8) {
-    __m512i o;
-    std::memcpy(&o, off, sizeof(o));
+  if constexpr (kLanes == 8)
     // The masked form with an explicit source: the plain one starts from an undefined register.
-    return (vd)_mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0xff, o, base, 8);
-  }
+    return (vd)_mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0xff, (__m512i)off, base, 8);
 #endif
   vd r;
   for (int l = 0; l < kLanes; ++l) r[l] = base[off[l]];
+  return r;
+}
+
+// The lanes' element indices as a vector.
+inline vmask lane_indices(const size_t (&idx)[kLanes]) {
+  vmask r;
+  std::memcpy(&r, idx, sizeof(r));
   return r;
 }
 
@@ -111,8 +116,9 @@ inline void load_records(const double* base, int n, const size_t (&idx)[kLanes],
       for (int j = 0; j < 8; ++j) out[c0 + j] = r[j];
     }
   }
-  for (int c = c0; c < n; ++c)
-    for (int l = 0; l < kLanes; ++l) out[c][l] = base[static_cast<size_t>(n) * idx[l] + c];
+  if (c0 == n) return;
+  const vmask off = lane_indices(idx) * n;
+  for (int c = c0; c < n; ++c) out[c] = gather(base + c, off);
 }
 
 // One double per lane: arr[idx[l]].
