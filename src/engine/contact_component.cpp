@@ -508,6 +508,17 @@ class ContactComponent final : public Component {
       const Seg& sg = ms.segs[g];
       std::array<Vec3, 4> x;
       for (int k = 0; k < 4; ++k) x[k] = pos(s, sg.n[k]);
+      // Most candidates are out of reach: a box test on the segment's corners, inflated by what
+      // the segment can catch, rejects them before the projection (which is exact, and slower).
+      const double r = sg.offset + ss.offset[j] + gap + in.def->max_depth_fraction * sg.size +
+                       kEdgeTolerance * sg.size;
+      bool near = true;
+      for (int k = 0; k < 3 && near; ++k) {
+        const double lo = std::min(std::min(x[0][k], x[1][k]), std::min(x[2][k], x[3][k]));
+        const double hi = std::max(std::max(x[0][k], x[1][k]), std::max(x[2][k], x[3][k]));
+        near = p[k] >= lo - r && p[k] <= hi + r;
+      }
+      if (!near) continue;
       const contact::Projection pr = contact::project(p, x, sg.tri, kEdgeTolerance);
       if (!pr.inside) continue;
       int8_t sd = 1;

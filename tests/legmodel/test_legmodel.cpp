@@ -1,6 +1,7 @@
 // The assembled lower-leg model and its rigs.
 #include <gtest/gtest.h>
 
+#include <omp.h>
 #include <cmath>
 
 #include "core/constants.hpp"
@@ -38,8 +39,9 @@ TEST(LegModel, MassesMatchTheThesisTargets) {
   legmodel::LegOptions o;
   const auto leg = legmodel::build_leg(m, o);
   double target = 0;
-  for (const char* seg : {"femur", "tibia_proximal", "tibia_diaphysis", "tibia_distal", "fibula_proximal",
-                          "fibula_diaphysis", "fibula_distal", "talus", "calcaneus", "flesh"}) {
+  for (const char* seg :
+       {"femur", "tibia_proximal", "tibia_diaphysis", "tibia_distal", "fibula_proximal",
+        "fibula_diaphysis", "fibula_distal", "talus", "calcaneus", "flesh"}) {
     const double t = leg.data.num(std::string("bones.target_mass.") + seg);
     target += t;
     // Per segment: density x volume of its parts.
@@ -47,7 +49,8 @@ TEST(LegModel, MassesMatchTheThesisTargets) {
     for (const auto& p : leg.mesh.parts) {
       if (p.rigid) continue;
       const std::string name = p.name;
-      const bool member = std::string(seg) == "flesh" ? name == "plantar_tissue" : name.rfind(std::string(seg) + "_", 0) == 0;
+      const bool member = std::string(seg) == "flesh" ? name == "plantar_tissue"
+                                                      : name.rfind(std::string(seg) + "_", 0) == 0;
       if (!member) continue;
       const int64_t id = leg.map.part_id.at(name);
       mass += m.materials[m.material_index(id)].density * legmodel::part_volume(m, id);
@@ -72,4 +75,30 @@ TEST(LegModel, EveryBuiltinScenarioBuilds) {
     EXPECT_GT(m.nodes.size(), 1000u);
     EXPECT_FALSE(m.contacts.empty());
   }
+}
+
+// The footplate pulse drives the plate towards the knee (along -z, the tibia's proximal
+// direction) with the pulse's velocity: a short uva-5d with almost no clamping, compared with the
+// sin^2 velocity of the construction at the end time. (A sign slip once moved the plate away from
+// the foot, and the runs still looked healthy by their energies.)
+TEST(LegModel, FootplatePulseMovesThePlateTowardsTheKnee) {
+  const std::string yaml =
+      "version: 1\nleg_model: {preset: female05, level: 0}\n"
+      "rig: {type: uva, test: 5d, clamping_time: 2.0e-4, impact_duration: 1.5e-3}\n"
+      "controls: {end_time: 1.7e-3, mass_scaling_dt: 5.0e-7}\n";
+  Model m = load_scenario_text(yaml, "test:uva-5d-short");
+  // One thread: ctest runs two tests at a time on CI's two cores.
+  omp_set_num_threads(1);
+  Solver s(m);
+  while (s.state().time < m.controls.end_time) s.cycle();
+  double vel = 0, disp = 0;
+  for (const auto& c : s.channels()) {
+    if (c.name == "footplate_vel") vel = c.value(m, s.state());
+    if (c.name == "footplate_disp") disp = c.value(m, s.state());
+  }
+  const auto p = legmodel::footplate_pulse(106 * constants::standard_gravity, 0.0807);
+  const double tp = s.state().time - 2.0e-4;
+  const double expected = p.peak_velocity * std::pow(std::sin(constants::pi * tp / p.duration), 2);
+  EXPECT_NEAR(vel, expected, 0.05 * expected);
+  EXPECT_GT(disp, 0.0);
 }
