@@ -586,7 +586,12 @@ class ContactComponent final : public Component {
       const Vec3 vrel = vel(s, i) - vm;
       const double rate = -dot(vrel, t.normal);
       double k = std::min(sg.k, ss.k[j]);
-      if (d.law == ContactLaw::soft) k = std::max(k, in.soft_k_per_mass * ms_mass);
+      // Soft constraint on the lighter side (slave node or the master segment's weighted mass):
+      // a light foam pad under a heavy flesh node would otherwise take a stiffness its own mass
+      // cannot follow at the step, and limit the step of the whole model.
+      if (d.law == ContactLaw::soft)
+        k = std::max(
+            k, in.soft_k_per_mass * (master_free && mm > 0 ? std::min(ms_mass, mm) : ms_mass));
       // The slave faces that look at the master carry the stress (side faces do not).
       const double area = std::max(0.0, -dot(ps.area_vec[j], t.normal)) + ps.area_shell[j];
       const contact::NormalForce nf =
@@ -696,7 +701,9 @@ class ContactComponent final : public Component {
           const int32_t i = ss.nodes[j];
           if (!free(i)) continue;
           double k = std::min(kseg, ss.k[j]);
-          if (in.def->law == ContactLaw::soft) k = std::max(k, in.soft_k_per_mass * s.mass[i]);
+          if (in.def->law == ContactLaw::soft)
+            k = std::max(
+                k, in.soft_k_per_mass * (mmin < 1e300 ? std::min(s.mass[i], mmin) : s.mass[i]));
           k = contact::max_stiffness(in.law, k, ss.area[j]);
           if (!(k > 0)) continue;
           const double inv_m = 1.0 / s.mass[i] + (mmin < 1e300 ? 1.0 / mmin : 0.0);
