@@ -461,7 +461,7 @@ void shell_batch(ShellBlock& b, const ShellMaterial& sm, const BlockConsts& k,
   for (int c = 6 * NN; c < 24; ++c) out[c] = vd{};
   const vd mf = load_lanes(b.mass_factor.data(), idx, contiguous);
   vd dts = stable_step(an, max_side(p, NN), NN == 3, k.c_wave) * vsqrt(mf);
-  if constexpr (Plastic) {
+  if (Plastic && k.fail > 0) {
     for (int c = 0; c < 24; ++c) out[c] = eroded ? vd{} : out[c];
     dts = eroded ? splat(1e30) : dts;
     d_hourglass = eroded ? vd{} : d_hourglass;

@@ -115,6 +115,16 @@ inline void load_records(const double* base, int n, const size_t (&idx)[kLanes],
       transpose8(r);
       for (int j = 0; j < 8; ++j) out[c0 + j] = r[j];
     }
+#if defined(__AVX512F__)
+    if (c0 < n) {  // the last columns: a partial tile, read with a lane mask
+      const __mmask8 m = static_cast<__mmask8>((1u << (n - c0)) - 1);
+      vd r[8];
+      for (int l = 0; l < 8; ++l) r[l] = (vd)_mm512_maskz_loadu_pd(m, blk + n * l + c0);
+      transpose8(r);
+      for (int j = 0; j < n - c0; ++j) out[c0 + j] = r[j];
+      return;
+    }
+#endif
   }
   if (c0 == n) return;
   const vmask off = lane_indices(idx) * n;
@@ -145,6 +155,16 @@ inline void store_records(double* base, int n, const size_t (&idx)[kLanes], int 
       transpose8(r);
       for (int l = 0; l < 8; ++l) store_unaligned(blk + n * l + c0, r[l]);
     }
+#if defined(__AVX512F__)
+    if (c0 < n) {
+      const __mmask8 m = static_cast<__mmask8>((1u << (n - c0)) - 1);
+      vd r[8] = {};
+      for (int j = 0; j < n - c0; ++j) r[j] = in[c0 + j];
+      transpose8(r);
+      for (int l = 0; l < 8; ++l) _mm512_mask_storeu_pd(blk + n * l + c0, m, (__m512d)r[l]);
+      return;
+    }
+#endif
   }
   for (int l = 0; l < nl; ++l)
     for (int c = c0; c < n; ++c) base[static_cast<size_t>(n) * idx[l] + c] = in[c][l];
