@@ -1,7 +1,7 @@
 #pragma once
 // Plane-stress von Mises plasticity for shell integration points: the closed-form dependence of
 // the stress on the plastic multiplier in the eigenbasis shared by the plane-stress elasticity and
-// the projection P, and a Newton iteration on the consistency condition (Simo & Taylor, "A return
+// the projection P, and an iteration on the consistency condition (Simo & Taylor, "A return
 // mapping algorithm for plane stress elastoplasticity", IJNME 22, 1986; Simo & Hughes,
 // Computational Inelasticity, 1998, sec. 3.4). The return is exact for plane stress: the
 // stress after it satisfies sigma_zz = 0 and the yield condition to round-off, without the
@@ -13,8 +13,9 @@
 // closed form (k: the rate factor). The consistency condition is then the root of
 //   f(dgamma) = 3/2 xi(dgamma) - R(dgamma)^2,  xi = A / (1 + e_a dgamma)^2 + B / (1 + 2G dgamma)^2,
 // a function free of square roots that decreases monotonically for H >= 0 between f(0) > 0 and an
-// upper bound where f <= 0. Newton's method kept inside that bracket (bisection when a step would
-// leave it) converges in two to four steps from the start below. A tabulated curve takes the
+// upper bound where f <= 0. Halley's method (f' and f'' are closed-form too) kept inside that
+// bracket (bisection when a step would leave it) converges in two or three steps from the start
+// below, exact when the trial stress lies in one eigenmode of P. A tabulated curve takes the
 // segment containing the current plastic strain and moves to the next one while the solution lies
 // beyond its end: the consistency function on the next segment's line equals the true one beyond
 // that end, so the result is exact for the piecewise-linear curve.
