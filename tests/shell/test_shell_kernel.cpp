@@ -386,7 +386,7 @@ void reference_kernel(ShellBlock& b, const ShellMaterial& sm, const ShellKernelA
 }
 
 struct Case {
-  bool triangle, plastic, stiffness, rate, erosion;
+  bool triangle, plastic, stiffness, rate, erosion, tabulated;
 };
 
 // n elements with their own nodes: a distorted, warped quad (or triangle) of about 10 mm at a
@@ -469,17 +469,22 @@ void expect_close(const std::vector<double>& a, const std::vector<double>& b, do
     ASSERT_NEAR(a[i], b[i], tol * scale + 1e-300) << what << " entry " << i;
 }
 
-class ShellKernel : public ::testing::TestWithParam<std::tuple<bool, bool, bool, bool, bool>> {};
+class ShellKernel
+    : public ::testing::TestWithParam<std::tuple<bool, bool, bool, bool, bool, bool>> {};
 
 }  // namespace
 
 TEST_P(ShellKernel, MatchesTheElementByElementReference) {
-  const auto [tri, plastic, stiff, rate, erosion] = GetParam();
-  const Case c{tri, plastic, stiff, rate, erosion};
+  const auto [tri, plastic, stiff, rate, erosion, tabulated] = GetParam();
+  const Case c{tri, plastic, stiff, rate, erosion, tabulated};
   const size_t n = 21;  // two full batches and a padded one
   Elements s = make_setup(c, n, 7 + tri + 2 * plastic + 4 * stiff);
   ShellBlock ref = s.b;
-  ShellMaterial sm(s.mat, nullptr);
+  // A hardening table with segments short enough that one step's return crosses several.
+  Curve hardening;
+  hardening.x = {0.0, 0.0005, 0.001, 0.002, 0.004, 0.01};
+  hardening.y = {20e6, 23e6, 26e6, 30e6, 33e6, 36e6};
+  ShellMaterial sm(s.mat, tabulated ? &hardening : nullptr);
   std::vector<double> slots(24 * n), slots_ref(24 * n);
   const double dt = 1e-6;
   for (int step = 0; step < 6; ++step) {
@@ -514,21 +519,25 @@ TEST_P(ShellKernel, MatchesTheElementByElementReference) {
   }
 }
 
+// (triangle, plastic, stiffness hourglass, Cowper-Symonds, erosion, tabulated hardening)
 INSTANTIATE_TEST_SUITE_P(AllOptions, ShellKernel,
-                         ::testing::Values(std::make_tuple(false, false, false, false, false),
-                                           std::make_tuple(false, false, true, false, false),
-                                           std::make_tuple(false, true, false, false, false),
-                                           std::make_tuple(false, true, true, true, false),
-                                           std::make_tuple(false, true, false, false, true),
-                                           std::make_tuple(true, false, false, false, false),
-                                           std::make_tuple(true, true, false, true, true)));
+                         ::testing::Values(std::make_tuple(false, false, false, false, false,
+                                                           false),
+                                           std::make_tuple(false, false, true, false, false, false),
+                                           std::make_tuple(false, true, false, false, false, false),
+                                           std::make_tuple(false, true, true, true, false, false),
+                                           std::make_tuple(false, true, false, false, true, false),
+                                           std::make_tuple(false, true, false, false, false, true),
+                                           std::make_tuple(false, true, true, true, false, true),
+                                           std::make_tuple(true, false, false, false, false, false),
+                                           std::make_tuple(true, true, false, true, true, false)));
 
 // An element's result does not depend on its batch: the block in one call (full batches), in
 // calls of one element each (padded batches), and with a neighbour eroded (a batch of
 // non-consecutive elements) give the same bits for the elements they share.
 TEST(ShellKernelBatches, ResultsDoNotDependOnTheBatch) {
   for (bool tri : {false, true}) {
-    const Case c{tri, true, false, true, false};
+    const Case c{tri, true, false, true, false, false};
     const size_t n = 19;
     Elements s = make_setup(c, n, 3);
     Elements one = s, gap = s;
