@@ -1,5 +1,9 @@
 # Test rigs of the thesis (section 9 of the model specification), SI units.
 version: 1
+# Mass scaling target of both rigs at mesh level 0, halved at each level (the elements halve):
+# just below the thesis's 5e-7 s step, where the smallest talus shells of the female05 leg take
+# 2.4 % added mass and no part more (5e-7 s: 9.7 %).
+mass_scaling_dt: {value: 4.5e-7, unit: s, source: "legsim choice (thesis: 5e-7 s at its resolution)"}
 uva:
   # University of Virginia axial footplate rig (thesis chapter 6 and Appendix D).
   knee_foam_thickness: {value: 0.0254, source: "thesis: four knee plates padded with 25.4 mm polyurethane foam"}

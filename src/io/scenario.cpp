@@ -1,7 +1,7 @@
 #include "io/scenario.hpp"
 
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -30,17 +30,21 @@ void read_model_section(const Map& root, Model& model) {
     if (!UnitSystem::from_name(uname, units)) {
       std::string list;
       for (const auto& n : UnitSystem::names()) list += (list.empty() ? "" : ", ") + n;
-      m.error("keyword_units", fmt::format("unknown unit system '{}'; expected one of: {}", uname, list));
+      m.error("keyword_units",
+              fmt::format("unknown unit system '{}'; expected one of: {}", uname, list));
     }
     std::vector<std::string> files;
     const YAML::Node k = m.node("keyword");
-    if (k.IsScalar()) files.push_back(k.Scalar());
+    if (k.IsScalar())
+      files.push_back(k.Scalar());
     else if (k.IsSequence())
       for (const auto& f : k) files.push_back(f.Scalar());
-    else m.error("keyword", "expected a file name or a list of file names");
+    else
+      m.error("keyword", "expected a file name or a list of file names");
     for (const auto& f : files) {
       fs::path p = fs::path(f).is_absolute() ? fs::path(f) : fs::path(m.file()).parent_path() / f;
-      if (!fs::exists(p)) m.error("keyword", fmt::format("keyword file '{}' does not exist", p.string()));
+      if (!fs::exists(p))
+        m.error("keyword", fmt::format("keyword file '{}' does not exist", p.string()));
       KeywordOptions ko;
       ko.units = units;
       read_keyword_file(p.string(), ko, model);
@@ -48,7 +52,8 @@ void read_model_section(const Map& root, Model& model) {
     model.input_units = units;
   }
   if (m.has("nodes")) {
-    for (const auto& r : m.rows("nodes", 4, 4)) model.nodes.add(static_cast<int64_t>(r[0]), r[1], r[2], r[3]);
+    for (const auto& r : m.rows("nodes", 4, 4))
+      model.nodes.add(static_cast<int64_t>(r[0]), r[1], r[2], r[3]);
   }
   model.index_nodes();
   // Structured boxes of hexahedra: the quickest way to write a test or an example.
@@ -60,8 +65,14 @@ void read_model_section(const Map& root, Model& model) {
     if (div.size() != 3 || div[0] < 1 || div[1] < 1 || div[2] < 1)
       b.error("divisions", "expected three positive integers [nx, ny, nz]");
     if (!(sz.x > 0 && sz.y > 0 && sz.z > 0)) b.error("size", "every size must be > 0");
-    int64_t nid = b.integer("first_node_id", model.nodes.size() ? *std::max_element(model.nodes.id.begin(), model.nodes.id.end()) + 1 : 1);
-    int64_t eid = b.integer("first_element_id", model.hexes.size() ? *std::max_element(model.hexes.id.begin(), model.hexes.id.end()) + 1 : 1);
+    int64_t nid = b.integer(
+        "first_node_id", model.nodes.size()
+                             ? *std::max_element(model.nodes.id.begin(), model.nodes.id.end()) + 1
+                             : 1);
+    int64_t eid = b.integer(
+        "first_element_id",
+        model.hexes.size() ? *std::max_element(model.hexes.id.begin(), model.hexes.id.end()) + 1
+                           : 1);
     const int64_t nx = div[0], ny = div[1], nz = div[2];
     const size_t base = model.nodes.size();
     for (int64_t k = 0; k <= nz; ++k)
@@ -76,9 +87,9 @@ void read_model_section(const Map& root, Model& model) {
         for (int64_t i = 0; i < nx; ++i) {
           model.hexes.id.push_back(eid++);
           model.hexes.part_id.push_back(part);
-          model.hexes.nodes.push_back({idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k), idx(i, j + 1, k),
-                                       idx(i, j, k + 1), idx(i + 1, j, k + 1), idx(i + 1, j + 1, k + 1),
-                                       idx(i, j + 1, k + 1)});
+          model.hexes.nodes.push_back({idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k),
+                                       idx(i, j + 1, k), idx(i, j, k + 1), idx(i + 1, j, k + 1),
+                                       idx(i + 1, j + 1, k + 1), idx(i, j + 1, k + 1)});
           model.hexes.where.push_back(b.loc());
         }
     model.index_nodes();
@@ -91,12 +102,15 @@ void read_model_section(const Map& root, Model& model) {
       const YAML::Node row = rows[r];
       const std::string w = fmt::format("model.{}[{}]", key, r);
       if (!row.IsSequence() || row.size() != nn + 2)
-        throw InputError(yaml::where(m.file(), row), fmt::format("{}: expected [id, part, {} node ids]", w, nn));
+        throw InputError(yaml::where(m.file(), row),
+                         fmt::format("{}: expected [id, part, {} node ids]", w, nn));
       std::array<int32_t, 8> n8{};
       for (size_t k = 0; k < nn; ++k) {
         const int64_t id = yaml::as_integer(m.file(), row[k + 2], w);
         const int i = model.node_index(id);
-        if (i < 0) throw InputError(yaml::where(m.file(), row[k + 2]), fmt::format("{}: node {} is not defined", w, id));
+        if (i < 0)
+          throw InputError(yaml::where(m.file(), row[k + 2]),
+                           fmt::format("{}: node {} is not defined", w, id));
         n8[k] = i;
       }
       if (nn == 8) {
@@ -123,72 +137,108 @@ void read_foam_material(const Map& m, Model& model, Material& mat, bool hysteret
   mat.kind = hysteretic ? MaterialKind::hysteretic_foam : MaterialKind::low_density_foam;
   mat.poisson = 0.0;  // the principal directions are uncoupled
   mat.density = m.positive("density");
-  if (m.has("poisson_ratio")) m.error("poisson_ratio", "foams have no Poisson effect (the directions are uncoupled)");
-  for (const char* k : {"yield_stress", "tangent_modulus", "hardening_curve", "failure_strain", "cowper_symonds"})
+  if (m.has("poisson_ratio"))
+    m.error("poisson_ratio", "foams have no Poisson effect (the directions are uncoupled)");
+  for (const char* k :
+       {"yield_stress", "tangent_modulus", "hardening_curve", "failure_strain", "cowper_symonds"})
     if (m.has(k)) m.error(k, "applies to type j2_plastic only");
-  if (m.has("loading_curve")) mat.foam_loading_curve = scenario_curve(m, "loading_curve", model);
-  else if (hysteretic) mat.foam_loading_modulus = m.positive("loading_modulus");
-  else m.error("low_density_foam needs 'loading_curve' (nominal stress vs strain)");
+  if (m.has("loading_curve"))
+    mat.foam_loading_curve = scenario_curve(m, "loading_curve", model);
+  else if (hysteretic)
+    mat.foam_loading_modulus = m.positive("loading_modulus");
+  else
+    m.error("low_density_foam needs 'loading_curve' (nominal stress vs strain)");
   if (hysteretic) {
-    if (m.has("unloading_curve")) mat.foam_unloading_curve = scenario_curve(m, "unloading_curve", model);
-    else if (m.has("unloading_modulus")) mat.foam_unloading_modulus = m.positive("unloading_modulus");
-    else m.error("hysteretic_foam needs 'unloading_curve' or 'unloading_modulus'");
+    if (m.has("unloading_curve"))
+      mat.foam_unloading_curve = scenario_curve(m, "unloading_curve", model);
+    else if (m.has("unloading_modulus"))
+      mat.foam_unloading_modulus = m.positive("unloading_modulus");
+    else
+      m.error("hysteretic_foam needs 'unloading_curve' or 'unloading_modulus'");
   } else {
     for (const char* k : {"unloading_curve", "unloading_modulus", "loading_modulus"})
       if (m.has(k)) m.error(k, "applies to type hysteretic_foam only");
   }
   mat.foam_unloading_scale = m.num("unloading_scale", 1.0);
-  if (!(mat.foam_unloading_scale > 0 && mat.foam_unloading_scale <= 1)) m.error("unloading_scale", "must lie in (0, 1]");
+  if (!(mat.foam_unloading_scale > 0 && mat.foam_unloading_scale <= 1))
+    m.error("unloading_scale", "must lie in (0, 1]");
   mat.hysteresis_slope = m.non_negative("hysteresis_slope", 0.0);
   mat.foam_damping = m.non_negative("damping", 0.0);
   mat.tension_cutoff = m.num("tension_cutoff", 1e20);
   if (!(mat.tension_cutoff > 0)) m.error("tension_cutoff", "must be > 0");
   mat.compaction_strain = m.num("compaction_strain", 0.9);
-  if (!(mat.compaction_strain > 0 && mat.compaction_strain < 1)) m.error("compaction_strain", "must lie in (0, 1)");
+  if (!(mat.compaction_strain > 0 && mat.compaction_strain < 1))
+    m.error("compaction_strain", "must lie in (0, 1)");
   // The tension modulus: given, or the loading stiffness at the origin.
   if (m.has("youngs_modulus")) {
     mat.youngs = m.positive("youngs_modulus");
   } else {
     const Curve* c = mat.foam_loading_curve >= 0 ? &model.curves[mat.foam_loading_curve] : nullptr;
     mat.youngs = c ? c->slope(0.0) : mat.foam_loading_modulus;
-    if (!(mat.youngs > 0)) m.error("loading_curve", "its first segment has no positive slope: give 'youngs_modulus'");
+    if (!(mat.youngs > 0))
+      m.error("loading_curve", "its first segment has no positive slope: give 'youngs_modulus'");
   }
 }
 
 void read_materials(const Map& root, Model& model) {
   for (const Map& m : yaml::seq_of_maps(root, "materials")) {
-    m.allow({"id", "name", "type", "density", "youngs_modulus", "poisson_ratio", "yield_stress", "tangent_modulus",
-             "hardening_curve", "failure_strain", "cowper_symonds", "loading_curve", "unloading_curve",
-             "loading_modulus", "unloading_modulus", "unloading_scale", "hysteresis_slope", "damping",
-             "tension_cutoff", "compaction_strain"});
+    m.allow({"id",
+             "name",
+             "type",
+             "density",
+             "youngs_modulus",
+             "poisson_ratio",
+             "yield_stress",
+             "tangent_modulus",
+             "hardening_curve",
+             "failure_strain",
+             "cowper_symonds",
+             "loading_curve",
+             "unloading_curve",
+             "loading_modulus",
+             "unloading_modulus",
+             "unloading_scale",
+             "hysteresis_slope",
+             "damping",
+             "tension_cutoff",
+             "compaction_strain"});
     Material mat;
     mat.where = m.loc();
     mat.id = m.integer("id");
-    if (model.material_index(mat.id) >= 0) m.error("id", fmt::format("material {} is defined twice", mat.id));
+    if (model.material_index(mat.id) >= 0)
+      m.error("id", fmt::format("material {} is defined twice", mat.id));
     mat.name = m.str("name", "");
-    const std::string type =
-        m.choice("type", {"elastic", "j2_plastic", "rigid", "hysteretic_foam", "low_density_foam"}, nullptr);
-    mat.kind = type == "elastic" ? MaterialKind::elastic : type == "j2_plastic" ? MaterialKind::j2_plastic : MaterialKind::rigid;
+    const std::string type = m.choice(
+        "type", {"elastic", "j2_plastic", "rigid", "hysteretic_foam", "low_density_foam"}, nullptr);
+    mat.kind = type == "elastic"      ? MaterialKind::elastic
+               : type == "j2_plastic" ? MaterialKind::j2_plastic
+                                      : MaterialKind::rigid;
     if (type == "hysteretic_foam" || type == "low_density_foam") {
       read_foam_material(m, model, mat, type == "hysteretic_foam");
       model.materials.push_back(mat);
       continue;
     }
-    for (const char* k : {"loading_curve", "unloading_curve", "loading_modulus", "unloading_modulus", "unloading_scale",
-                          "hysteresis_slope", "damping", "tension_cutoff", "compaction_strain"})
-      if (m.has(k)) m.error(k, fmt::format("applies to the foam types only (this material is {})", type));
+    for (const char* k :
+         {"loading_curve", "unloading_curve", "loading_modulus", "unloading_modulus",
+          "unloading_scale", "hysteresis_slope", "damping", "tension_cutoff", "compaction_strain"})
+      if (m.has(k))
+        m.error(k, fmt::format("applies to the foam types only (this material is {})", type));
     mat.density = m.num("density");
     if (!(mat.density > 0)) m.error("density", fmt::format("must be > 0 (got {})", mat.density));
     mat.youngs = m.num("youngs_modulus");
-    if (!(mat.youngs > 0)) m.error("youngs_modulus", fmt::format("must be > 0 (got {})", mat.youngs));
+    if (!(mat.youngs > 0))
+      m.error("youngs_modulus", fmt::format("must be > 0 (got {})", mat.youngs));
     mat.poisson = m.num("poisson_ratio", 0.3);
     if (!(mat.poisson > -1.0 && mat.poisson < 0.5))
       m.error("poisson_ratio", fmt::format("must lie in (-1, 0.5) (got {})", mat.poisson));
     if (mat.kind == MaterialKind::j2_plastic) {
-      mat.yield_stress = m.has("hardening_curve") ? m.num("yield_stress", 0.0) : m.positive("yield_stress");
+      mat.yield_stress =
+          m.has("hardening_curve") ? m.num("yield_stress", 0.0) : m.positive("yield_stress");
       mat.tangent_modulus = m.non_negative("tangent_modulus", 0.0);
-      if (mat.tangent_modulus >= mat.youngs) m.error("tangent_modulus", "must be smaller than the Young's modulus");
-      if (m.has("hardening_curve")) mat.hardening_curve = scenario_curve(m, "hardening_curve", model);
+      if (mat.tangent_modulus >= mat.youngs)
+        m.error("tangent_modulus", "must be smaller than the Young's modulus");
+      if (m.has("hardening_curve"))
+        mat.hardening_curve = scenario_curve(m, "hardening_curve", model);
       mat.failure_strain = m.non_negative("failure_strain", 0.0);
       if (m.has("cowper_symonds")) {  // yield stress x (1 + (rate / c)^(1/p)), shells
         const Map cs = m.map("cowper_symonds");
@@ -197,8 +247,10 @@ void read_materials(const Map& root, Model& model) {
         mat.cowper_symonds_p = cs.positive("p");
       }
     } else {
-      for (const char* k : {"yield_stress", "tangent_modulus", "hardening_curve", "failure_strain", "cowper_symonds"})
-        if (m.has(k)) m.error(k, fmt::format("applies to type j2_plastic only (this material is {})", type));
+      for (const char* k : {"yield_stress", "tangent_modulus", "hardening_curve", "failure_strain",
+                            "cowper_symonds"})
+        if (m.has(k))
+          m.error(k, fmt::format("applies to type j2_plastic only (this material is {})", type));
     }
     model.materials.push_back(mat);
   }
@@ -231,7 +283,8 @@ void read_parts(const Map& root, Model& model) {
     if (model.part_index(p.id) >= 0) m.error("id", fmt::format("part {} is defined twice", p.id));
     p.name = m.str("name", "");
     p.material_id = m.integer("material");
-    if (model.material_index(p.material_id) < 0) m.error("material", fmt::format("material {} is not defined", p.material_id));
+    if (model.material_index(p.material_id) < 0)
+      m.error("material", fmt::format("material {} is not defined", p.material_id));
     // Each YAML part has its own section.
     Section s;
     s.id = -p.id;
@@ -248,8 +301,9 @@ void read_parts(const Map& root, Model& model) {
       const Map h = m.map("hourglass");
       h.allow({"form", "coefficient"});
       HourglassControl hc;
-      hc.form = h.choice("form", {"viscous", "stiffness"}, "viscous") == "viscous" ? HourglassForm::viscous
-                                                                                   : HourglassForm::stiffness;
+      hc.form = h.choice("form", {"viscous", "stiffness"}, "viscous") == "viscous"
+                    ? HourglassForm::viscous
+                    : HourglassForm::stiffness;
       hc.coefficient = h.non_negative("coefficient", 0.1);
       p.hourglass = hc;
     }
@@ -262,10 +316,12 @@ void read_node_sets(const Map& root, Model& model) {
     m.allow({"id", "name", "nodes", "box"});
     NodeSet ns;
     ns.id = m.integer("id");
-    if (model.node_set_index(ns.id) >= 0) m.error("id", fmt::format("node set {} is defined twice", ns.id));
+    if (model.node_set_index(ns.id) >= 0)
+      m.error("id", fmt::format("node set {} is defined twice", ns.id));
     ns.name = m.str("name", "");
     if (m.has("nodes"))
-      for (int64_t id : m.int_list("nodes")) ns.nodes.push_back(require_node(m, model, id, "nodes"));
+      for (int64_t id : m.int_list("nodes"))
+        ns.nodes.push_back(require_node(m, model, id, "nodes"));
     if (m.has("box")) {
       // Every node inside an axis-aligned box (bounds inclusive, with a relative tolerance).
       const Map b = m.map("box");
@@ -274,8 +330,8 @@ void read_node_sets(const Map& root, Model& model) {
       const double tol = 1e-9 * (1.0 + norm(hi - lo));
       for (size_t i = 0; i < model.nodes.size(); ++i) {
         const double x = model.nodes.x[i], y = model.nodes.y[i], z = model.nodes.z[i];
-        if (x >= lo.x - tol && x <= hi.x + tol && y >= lo.y - tol && y <= hi.y + tol && z >= lo.z - tol &&
-            z <= hi.z + tol)
+        if (x >= lo.x - tol && x <= hi.x + tol && y >= lo.y - tol && y <= hi.y + tol &&
+            z >= lo.z - tol && z <= hi.z + tol)
           ns.nodes.push_back(static_cast<int32_t>(i));
       }
       if (ns.nodes.empty()) m.error("box", "no node lies inside this box");
@@ -291,13 +347,22 @@ uint8_t dof_mask(const Map& m, const char* key) {
   uint8_t mask = 0;
   for (const auto& d : n) {
     const std::string s = d.Scalar();
-    if (s == "x") mask |= dof_x;
-    else if (s == "y") mask |= dof_y;
-    else if (s == "z") mask |= dof_z;
-    else if (s == "rx") mask |= dof_rx;
-    else if (s == "ry") mask |= dof_ry;
-    else if (s == "rz") mask |= dof_rz;
-    else throw InputError(yaml::where(m.file(), d), fmt::format("{}.{}: '{}' is not one of x, y, z, rx, ry, rz", m.path(), key, s));
+    if (s == "x")
+      mask |= dof_x;
+    else if (s == "y")
+      mask |= dof_y;
+    else if (s == "z")
+      mask |= dof_z;
+    else if (s == "rx")
+      mask |= dof_rx;
+    else if (s == "ry")
+      mask |= dof_ry;
+    else if (s == "rz")
+      mask |= dof_rz;
+    else
+      throw InputError(
+          yaml::where(m.file(), d),
+          fmt::format("{}.{}: '{}' is not one of x, y, z, rx, ry, rz", m.path(), key, s));
   }
   return mask;
 }
@@ -316,8 +381,11 @@ void read_boundary(const Map& root, Model& model) {
       pm.nodes = scenario_nodes(m, model, false);
       const std::string d = m.choice("dof", {"x", "y", "z"}, nullptr);
       pm.component = d == "x" ? 0 : d == "y" ? 1 : 2;
-      const std::string k = m.choice("kind", {"velocity", "displacement", "acceleration"}, "velocity");
-      pm.kind = k == "velocity" ? MotionKind::velocity : k == "displacement" ? MotionKind::displacement : MotionKind::acceleration;
+      const std::string k =
+          m.choice("kind", {"velocity", "displacement", "acceleration"}, "velocity");
+      pm.kind = k == "velocity"       ? MotionKind::velocity
+                : k == "displacement" ? MotionKind::displacement
+                                      : MotionKind::acceleration;
       pm.curve = scenario_curve(m, "curve", model);
       pm.scale = m.num("scale", 1.0);
       pm.birth = m.num("birth", 0.0);
@@ -366,13 +434,15 @@ void read_controls(const Map& root, Model& model) {
     m.allow({"end_time", "timestep_scale", "initial_timestep", "max_timestep", "mass_scaling_dt",
              "max_added_mass_ratio", "bulk_viscosity", "hourglass", "mass_damping", "gravity",
              "energy_ratio_limits", "min_timestep_ratio"});
-    c.end_time = m.positive("end_time");
+    // Required unless a section (a rig) has set it; what the user gives wins.
+    if (m.has("end_time") || !(c.end_time > 0)) c.end_time = m.positive("end_time");
     c.timestep_scale = m.num("timestep_scale", c.timestep_scale);
-    if (!(c.timestep_scale > 0 && c.timestep_scale <= 1)) m.error("timestep_scale", "must lie in (0, 1]");
-    c.initial_timestep = m.non_negative("initial_timestep", 0.0);
-    c.max_timestep = m.non_negative("max_timestep", 0.0);
-    c.mass_scaling_dt = m.non_negative("mass_scaling_dt", 0.0);
-    c.max_added_mass_ratio = m.non_negative("max_added_mass_ratio", 0.0);
+    if (!(c.timestep_scale > 0 && c.timestep_scale <= 1))
+      m.error("timestep_scale", "must lie in (0, 1]");
+    c.initial_timestep = m.non_negative("initial_timestep", c.initial_timestep);
+    c.max_timestep = m.non_negative("max_timestep", c.max_timestep);
+    c.mass_scaling_dt = m.non_negative("mass_scaling_dt", c.mass_scaling_dt);
+    c.max_added_mass_ratio = m.non_negative("max_added_mass_ratio", c.max_added_mass_ratio);
     if (m.has("bulk_viscosity")) {
       const Map b = m.map("bulk_viscosity");
       b.allow({"q1", "q2"});
@@ -382,25 +452,28 @@ void read_controls(const Map& root, Model& model) {
     if (m.has("hourglass")) {
       const Map h = m.map("hourglass");
       h.allow({"form", "coefficient"});
-      c.hourglass.form = h.choice("form", {"viscous", "stiffness"}, "viscous") == "viscous" ? HourglassForm::viscous
-                                                                                          : HourglassForm::stiffness;
+      c.hourglass.form = h.choice("form", {"viscous", "stiffness"}, "viscous") == "viscous"
+                             ? HourglassForm::viscous
+                             : HourglassForm::stiffness;
       c.hourglass.coefficient = h.non_negative("coefficient", c.hourglass.coefficient);
     }
-    c.mass_damping = m.non_negative("mass_damping", 0.0);
-    c.gravity = m.vec3("gravity", {});
+    c.mass_damping = m.non_negative("mass_damping", c.mass_damping);
+    c.gravity = m.vec3("gravity", c.gravity);
     if (m.has("energy_ratio_limits")) {
       const YAML::Node n = m.node("energy_ratio_limits");
       if (!n.IsSequence() || n.size() != 2) m.error("energy_ratio_limits", "expected [min, max]");
       c.energy_ratio_min = yaml::as_number(m.file(), n[0], "controls.energy_ratio_limits");
       c.energy_ratio_max = yaml::as_number(m.file(), n[1], "controls.energy_ratio_limits");
-      if (!(c.energy_ratio_min < 1 && c.energy_ratio_max > 1)) m.error("energy_ratio_limits", "expected min < 1 < max");
+      if (!(c.energy_ratio_min < 1 && c.energy_ratio_max > 1))
+        m.error("energy_ratio_limits", "expected min < 1 < max");
     }
     c.min_timestep_ratio = m.non_negative("min_timestep_ratio", c.min_timestep_ratio);
   }
   if (root.has("output")) {
     const Map m = root.map("output");
     m.allow({"history_interval", "field_interval", "energy_interval", "history_nodes"});
-    model.output.history_interval = m.non_negative("history_interval", model.output.history_interval);
+    model.output.history_interval =
+        m.non_negative("history_interval", model.output.history_interval);
     model.output.field_interval = m.non_negative("field_interval", model.output.field_interval);
     model.output.energy_interval = m.non_negative("energy_interval", model.output.energy_interval);
     if (m.has("history_nodes"))
@@ -421,7 +494,8 @@ std::vector<int32_t> scenario_nodes(const Map& m, const Model& model, bool allow
     if (s < 0) m.error("node_set", fmt::format("node set {} is not defined", sid));
     out = model.node_sets[s].nodes;
   } else {
-    m.error(allow_all ? "expected 'nodes', 'node_set' or 'all: true'" : "expected 'nodes' or 'node_set'");
+    m.error(allow_all ? "expected 'nodes', 'node_set' or 'all: true'"
+                      : "expected 'nodes' or 'node_set'");
   }
   return out;
 }
@@ -438,24 +512,32 @@ Model load_scenario_text(const std::string& text, const std::string& file) {
   try {
     doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
-    throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
+    throw InputError(SourceLocation{file, e.mark.line + 1, e.mark.column + 1},
+                     "YAML syntax error: " + e.msg);
   }
-  if (!doc || !doc.IsMap()) throw InputError(SourceLocation{file, 1, 1}, "a scenario must be a YAML mapping with a 'version' key");
+  if (!doc || !doc.IsMap())
+    throw InputError(SourceLocation{file, 1, 1},
+                     "a scenario must be a YAML mapping with a 'version' key");
   const Map root(file, doc, "scenario");
-  std::vector<const char*> keys = {"version", "title", "model", "materials", "parts", "curves", "node_sets",
-                                   "boundary", "loads", "initial_velocity", "rigid_walls", "controls", "output"};
+  std::vector<const char*> keys = {
+      "version",     "title",     "model",    "materials", "parts",
+      "curves",      "node_sets", "boundary", "loads",     "initial_velocity",
+      "rigid_walls", "controls",  "output"};
   for (const auto& s : scenario_sections()) keys.push_back(s.key);
   for (auto it = doc.begin(); it != doc.end(); ++it) {
     const std::string k = it->first.Scalar();
-    if (std::find_if(keys.begin(), keys.end(), [&](const char* a) { return k == a; }) == keys.end()) {
+    if (std::find_if(keys.begin(), keys.end(), [&](const char* a) { return k == a; }) ==
+        keys.end()) {
       std::string list;
       for (const char* a : keys) list += std::string(list.empty() ? "" : ", ") + a;
-      throw InputError(yaml::where(file, it->first), fmt::format("unknown top-level key '{}'; expected one of: {}", k, list));
+      throw InputError(yaml::where(file, it->first),
+                       fmt::format("unknown top-level key '{}'; expected one of: {}", k, list));
     }
   }
   const int64_t version = root.integer("version");
   if (version != kScenarioVersion)
-    root.error("version", fmt::format("this legsim reads scenario format version {} (got {})", kScenarioVersion, version));
+    root.error("version", fmt::format("this legsim reads scenario format version {} (got {})",
+                                      kScenarioVersion, version));
   Model model;
   model.source = file;
   model.title = root.str("title", fs::path(file).stem().string());
@@ -467,9 +549,11 @@ Model load_scenario_text(const std::string& text, const std::string& file) {
   read_parts(root, model);
   read_node_sets(root, model);
   read_boundary(root, model);
-  read_controls(root, model);
   for (const auto& s : scenario_sections())
     if (root.has(s.key)) s.handler(root, model);
+  // After the sections: a rig sets its own controls and outputs, and the user's keys override
+  // them (a key left out keeps the value before it: the default, a keyword deck's or a rig's).
+  read_controls(root, model);
   model.finalize();
   return model;
 }

@@ -3,8 +3,8 @@
 //   rig: {type: uva, test, plate_rotation_deg, pulse_file, clamping_time, impact_duration}
 //   rig: {type: trl, impact, speed, duration}
 // `data` is merged into data/legmodel/leg-model.yaml, so every model parameter can be overridden.
-#include <filesystem>
 #include <fmt/format.h>
+#include <filesystem>
 
 #include "io/scenario.hpp"
 #include "legmodel/leg_model.hpp"
@@ -20,15 +20,17 @@ legmodel::LegOptions leg_options(const yaml::Map& m) {
   m.allow({"preset", "side", "level", "stature_mm", "anatomy", "data"});
   legmodel::LegOptions o;
   o.preset = m.choice("preset", {"female05", "male50", "male95"}, "male50");
-  o.side = m.choice("side", {"right", "left"}, "right") == "right" ? anatomy::Side::right : anatomy::Side::left;
+  o.side = m.choice("side", {"right", "left"}, "right") == "right" ? anatomy::Side::right
+                                                                   : anatomy::Side::left;
   o.level = static_cast<int>(m.integer("level", 0));
   if (o.level < 0 || o.level > 3) m.error("level", "the mesh level must be 0, 1, 2 or 3");
   if (m.has("stature_mm")) o.anatomy_overrides.emplace_back("stature", m.positive("stature_mm"));
   if (m.has("anatomy")) {
     const yaml::Map a = m.map("anatomy");
     for (auto it = a.self().begin(); it != a.self().end(); ++it)
-      o.anatomy_overrides.emplace_back(it->first.Scalar(),
-                                       yaml::as_number(m.file(), it->second, "leg_model.anatomy." + it->first.Scalar()));
+      o.anatomy_overrides.emplace_back(
+          it->first.Scalar(),
+          yaml::as_number(m.file(), it->second, "leg_model.anatomy." + it->first.Scalar()));
   }
   if (m.has("data")) {
     if (!m.node("data").IsMap()) m.error("data", "expected a mapping of leg-model.yaml keys");
@@ -42,22 +44,21 @@ legmodel::LegOptions leg_options(const yaml::Map& m) {
 void read_scenario_leg(const yaml::Map& root, Model& model) {
   if (!root.has("leg_model")) root.error("rig", "a rig needs a 'leg_model' section");
   const legmodel::LegOptions lo = leg_options(root.map("leg_model"));
-  // Values the user set in controls/output win over the rig's.
-  const Controls user_c = model.controls;
-  const OutputRequests user_o = model.output;
   try {
     legmodel::LegHandles leg = legmodel::build_leg(model, lo);
     if (root.has("rig")) {
       const yaml::Map r = root.map("rig");
       const std::string type = r.choice("type", {"uva", "trl"}, nullptr);
       if (type == "uva") {
-        r.allow({"type", "test", "plate_rotation_deg", "pulse_file", "clamping_time", "impact_duration"});
+        r.allow({"type", "test", "plate_rotation_deg", "pulse_file", "clamping_time",
+                 "impact_duration"});
         legmodel::UvaOptions u;
         u.test = r.str("test", "5d");
         u.plate_rotation_deg = r.num("plate_rotation_deg", 0.0);
         if (r.has("pulse_file")) {
           const fs::path p = r.str("pulse_file");
-          u.pulse_file = p.is_absolute() ? p.string() : (fs::path(r.file()).parent_path() / p).string();
+          u.pulse_file =
+              p.is_absolute() ? p.string() : (fs::path(r.file()).parent_path() / p).string();
         }
         u.clamping_time = r.num("clamping_time", -1.0);
         u.impact_duration = r.num("impact_duration", -1.0);
@@ -77,10 +78,8 @@ void read_scenario_leg(const yaml::Map& root, Model& model) {
     if (!e.where().file.empty()) throw;
     throw InputError(root.loc("leg_model"), e.what());
   }
-  if (user_c.end_time > 0) model.controls.end_time = user_c.end_time;
-  if (user_o.history_interval > 0) model.output.history_interval = user_o.history_interval;
-  if (user_o.field_interval > 0) model.output.field_interval = user_o.field_interval;
-  if (user_o.energy_interval > 0) model.output.energy_interval = user_o.energy_interval;
+  // The scenario's own controls and output keys are read after this section and override the
+  // rig's (io/scenario.cpp).
 }
 
 }  // namespace legsim

@@ -546,6 +546,7 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
       "UVa axial impact, test {}{}", opt.test,
       rot != 0 ? fmt::format(", footplate turned {:.0f} deg", opt.plate_rotation_deg) : "");
   m.controls.end_time = tc + ti;
+  m.controls.mass_scaling_dt = rig.num("mass_scaling_dt") / (1 << std::max(0, leg_level(leg)));
   m.controls.mass_damping = rig.num("uva.clamping_damping");  // switched off by the curve below
   m.controls.mass_damping_curve =
       add_curve(m, "clamping damping", {0.0, 0.9 * tc, tc, tc + ti + 1}, {1.0, 1.0, 0.0, 0.0});
@@ -670,6 +671,7 @@ void build_trl(Model& m, LegHandles& leg, const TrlOptions& opt) {
           {{std::string("s_pendulum_") + comp, sgn}}, 1000);
   m.title = fmt::format("TRL pendulum, {} impact at {:g} m/s", opt.impact, opt.speed);
   m.controls.end_time = dur;
+  m.controls.mass_scaling_dt = rig.num("mass_scaling_dt") / (1 << std::max(0, leg_level(leg)));
   m.output.history_interval = 2e-5;
   m.output.field_interval = dur / 20;
 }
