@@ -98,10 +98,12 @@ void symmetric_eigen3_from(const double a_in[3][3], double w[3], double v[3][3])
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       a[i][j] = v[0][i] * av[0][j] + v[1][i] * av[1][j] + v[2][i] * av[2][j];
-  // Symmetrise against round-off, then finish to a relative off-diagonal of 1e-12.
+  // Symmetrise against round-off, then finish to a relative off-diagonal of 1e-8: the eigenvalues
+  // (the stretches) are then exact to 1e-16 relative, and from last cycle's basis one sweep
+  // usually gets there (two at 1e-12, which cost 10 % of a leg run).
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) a[i][j] = a[j][i] = 0.5 * (a[i][j] + a[j][i]);
-  jacobi_sweeps(a, v, 1e-24);
+  jacobi_sweeps(a, v, 1e-16);
   for (int c = 0; c < 3; ++c) w[c] = a[c][c];
 }
 

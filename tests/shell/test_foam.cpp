@@ -184,7 +184,7 @@ TEST(FoamEigen, WarmStartConvergesAndKeepsTheDirectionOrder) {
     for (int i = 0; i < 3; ++i) {
       double av = 0;
       for (int j = 0; j < 3; ++j) av += a[i][j] * v[j][k];
-      EXPECT_NEAR(av, w[k] * v[i][k], 1e-11);
+      EXPECT_NEAR(av, w[k] * v[i][k], 1e-7);  // the solver stops at 1e-8 relative off-diagonal
     }
     for (int l = 0; l < 3; ++l) {
       double dot = 0;
