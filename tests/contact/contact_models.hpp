@@ -89,6 +89,27 @@ inline void fix_nodes(Model& m, const std::vector<int32_t>& nodes) {
   m.constraints.push_back(c);
 }
 
+// A fixed 20 x 20 mm plate of 4 x 4 shells of `part` in z = 0, normals +z; returns its nodes.
+inline std::vector<int32_t> add_fixed_plate(Model& m, int64_t part) {
+  const int32_t first = static_cast<int32_t>(m.nodes.size());
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i)
+      m.nodes.add(1000 + j * 5 + i, -0.01 + 0.005 * i, -0.01 + 0.005 * j, 0.0);
+  m.index_nodes();
+  std::vector<int32_t> plate;
+  for (int k = 0; k < 25; ++k) plate.push_back(first + k);
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      m.shells.id.push_back(100 + j * 4 + i);
+      m.shells.part_id.push_back(part);
+      const int32_t a = first + j * 5 + i;
+      m.shells.nodes.push_back({a, a + 1, a + 6, a + 5});
+      m.shells.thickness.push_back({0, 0, 0, 0});
+    }
+  fix_nodes(m, plate);
+  return plate;
+}
+
 inline ContactDef contact_between(int64_t id, int64_t slave_part, int64_t master_part,
                                   bool two_way) {
   ContactDef d;

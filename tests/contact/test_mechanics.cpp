@@ -225,23 +225,7 @@ TEST(ContactMechanics, FastNodeDoesNotPassThroughAThinShell) {
   const double t = 1e-3;
   add_part(m, 1, 1, SectionKind::shell, t);
   add_part(m, 2, 2);
-  // The plate: 4 x 4 shells in z = 0, nodes fixed (no shell mechanics needed).
-  const int32_t first = static_cast<int32_t>(m.nodes.size());
-  for (int j = 0; j <= 4; ++j)
-    for (int i = 0; i <= 4; ++i)
-      m.nodes.add(1000 + j * 5 + i, -0.01 + 0.005 * i, -0.01 + 0.005 * j, 0.0);
-  m.index_nodes();
-  std::vector<int32_t> plate;
-  for (int k = 0; k < 25; ++k) plate.push_back(first + k);
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) {
-      m.shells.id.push_back(100 + j * 4 + i);
-      m.shells.part_id.push_back(1);
-      const int32_t a = first + j * 5 + i;
-      m.shells.nodes.push_back({a, a + 1, a + 6, a + 5});
-      m.shells.thickness.push_back({0, 0, 0, 0});
-    }
-  fix_nodes(m, plate);
+  add_fixed_plate(m, 1);  // nodes fixed, normals +z
   add_box(m, 2, {-0.004, -0.004, 0.001}, {0.008, 0.008, 0.004}, 2, 2, 1);
   InitialVelocity iv;
   iv.nodes = part_nodes(m, 2);
@@ -273,22 +257,7 @@ TEST(ContactMechanics, OneSidedShellsHoldNodesStartingOnTheSurface) {
     add_material(m, 2, 1e7, 0.3, 1000);
     add_part(m, 1, 1, SectionKind::shell, 1e-3);
     add_part(m, 2, 2);
-    const int32_t first = static_cast<int32_t>(m.nodes.size());
-    for (int j = 0; j <= 4; ++j)
-      for (int i = 0; i <= 4; ++i)
-        m.nodes.add(1000 + j * 5 + i, -0.01 + 0.005 * i, -0.01 + 0.005 * j, 0.0);
-    m.index_nodes();
-    std::vector<int32_t> plate;
-    for (int k = 0; k < 25; ++k) plate.push_back(first + k);
-    for (int j = 0; j < 4; ++j)
-      for (int i = 0; i < 4; ++i) {
-        m.shells.id.push_back(100 + j * 4 + i);
-        m.shells.part_id.push_back(1);
-        const int32_t a = first + j * 5 + i;
-        m.shells.nodes.push_back({a, a + 1, a + 6, a + 5});  // normal +z
-        m.shells.thickness.push_back({0, 0, 0, 0});
-      }
-    fix_nodes(m, plate);
+    add_fixed_plate(m, 1);  // nodes fixed, normals +z
     add_box(m, 2, {-0.004, -0.004, -1e-12}, {0.008, 0.008, 0.004}, 2, 2, 1);
     InitialVelocity iv;
     iv.nodes = part_nodes(m, 2);
