@@ -57,6 +57,9 @@ struct Pass {
   std::vector<int32_t> hit;  // contact segment this cycle, -1 none
   std::vector<std::array<double, 4>> w;
   std::vector<Vec3> force;  // on the slave node, N
+  // This cycle's friction work and the work the interface absorbed (force against the relative
+  // velocity) per slave node, J: summed in node order after the parallel loop.
+  std::vector<double> friction_work, absorbed;
   // Area of the slave node facing the master: sum of A n / nodes over its solid faces (turned
   // with the surface at each search), plus its shell faces' area (two-sided).
   std::vector<Vec3> area_vec;
@@ -75,6 +78,8 @@ struct Interface {
   Vec3 resultant[2];
   int64_t active = 0, max_active = 0, rebuilds = 0;
   double friction_work = 0, peak_force = 0;
+  double absorbed =
+      0;  // work absorbed by the interface: stored, dissipated; < 0 if it creates energy
   int64_t init_count = 0, init_node = -1;
   double init_depth = 0;
   Vec3 init_where;
@@ -124,6 +129,8 @@ class ContactComponent final : public Component {
         ps.hit.assign(ns, -1);
         ps.w.assign(ns, {});
         ps.force.assign(ns, Vec3{});
+        ps.friction_work.assign(ns, 0.0);
+        ps.absorbed.assign(ns, 0.0);
         ps.area_vec.assign(ns, Vec3{});
         ps.area_shell.assign(ns, 0.0);
         ps.cand_start.assign(ns + 1, 0);
@@ -251,6 +258,7 @@ class ContactComponent final : public Component {
       out.push_back({p + "max_nodes_in_contact", static_cast<double>(in.max_active)});
       out.push_back({p + "peak_force_N", in.peak_force});
       out.push_back({p + "friction_energy_J", in.friction_work});
+      out.push_back({p + "absorbed_energy_J", in.absorbed});
       out.push_back({p + "search_rebuilds", static_cast<double>(in.rebuilds)});
     }
     out.push_back({"contact_timestep_s", dt_});
@@ -543,11 +551,11 @@ class ContactComponent final : public Component {
     const ContactDef& d = *in.def;
     const size_t ns = ss.nodes.size();
     const double dt = s.dt_prev;
-    double fw = 0;
-#pragma omp parallel for schedule(static) if (ns > kParallelSlaves) reduction(+ : fw)
+#pragma omp parallel for schedule(static) if (ns > kParallelSlaves)
     for (size_t j = 0; j < ns; ++j) {
       const int32_t i = ss.nodes[j];
       ps.hit[j] = -1;
+      ps.friction_work[j] = ps.absorbed[j] = 0.0;
       const Touch t = find_touch(in, ps, j, s);
       if (t.seg < 0) {
         ps.side[j] = 0;
@@ -598,13 +606,17 @@ class ContactComponent final : public Component {
           contact::normal_force(in.law, lambda, rate, k, d.cap_factor * sg.te, area, meff);
       const Vec3 vt = vrel - dot(vrel, t.normal) * t.normal;
       const double kt = contact::max_stiffness(in.law, k, area);
-      fw += contact::update_friction(ps.fric[j], in.friction, t.normal, dt * vrel, norm(vt),
-                                     nf.force, kt);
+      ps.friction_work[j] = contact::update_friction(ps.fric[j], in.friction, t.normal, dt * vrel,
+                                                     norm(vt), nf.force, kt);
       ps.hit[j] = t.seg;
       ps.w[j] = t.w;
       ps.force[j] = nf.force * t.normal + ps.fric[j].force;
+      ps.absorbed[j] = -dot(ps.force[j], vrel) * dt;
     }
-    in.friction_work += fw;
+    for (size_t j = 0; j < ns; ++j) {
+      in.friction_work += ps.friction_work[j];
+      in.absorbed += ps.absorbed[j];
+    }
     (void)m;
   }
 

@@ -243,6 +243,13 @@ TEST(ContactMechanics, FastNodeDoesNotPassThroughAThinShell) {
   }
   EXPECT_GT(zmin, 0.0) << "a node passed the shell's mid-surface";
   EXPECT_GT(mean_velocity(s.state(), block).z, 0.0) << "the block must bounce back";
+  // Frictionless and elastic: once the block has left, the interface has given back what it
+  // absorbed going in, to the first-order error of the force-times-velocity sum (a few percent
+  // of the impact energy), and it never creates energy.
+  const double ke0 = 0.5 * 1000 * 0.008 * 0.008 * 0.004 * 10.0 * 10.0;
+  const double absorbed = summary_item(s, m, "contact1_absorbed_energy_J");
+  EXPECT_GT(absorbed, -0.005 * ke0);
+  EXPECT_LT(absorbed, 0.05 * ke0);
 }
 
 // A one-sided shell surface (a bone's cortex, outward normal) holds a mesh built on its
