@@ -81,17 +81,9 @@ void run_kernel(benchmark::State& st, bool plastic, HourglassForm form) {
   s.cycle();  // stresses in place, yielding begun
   State& state = s.state();
   HexBlock& b = state.hex_blocks[0];
-  HexMaterial hm{&m.materials[0], nullptr};
-  HexKernelArgs a{state.x.data(),
-                  state.y.data(),
-                  state.z.data(),
-                  state.vx.data(),
-                  state.vy.data(),
-                  state.vz.data(),
-                  1e-8,
-                  1e-8,
-                  1.5,
-                  0.06};
+  const HexMaterial hm = hex_material(m, m.materials[0]);
+  HexKernelArgs a = hex_kernel_args(m, state);
+  a.dt_prev = a.dt_prev2 = 1e-8;
   const size_t ne = b.size();
   const size_t nchunks = (ne + 255) / 256;
   for (auto _ : st) {

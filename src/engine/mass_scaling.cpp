@@ -39,28 +39,10 @@ class MassScalingComponent : public Component {
     // The solids' steps before the first cycle (velocities are still zero, so this changes no
     // stress): mass added now is in place before the initial kinetic energy is taken.
     std::vector<double> scratch(s.hex_force.size());
-    HexKernelArgs a{s.x.data(),
-                    s.y.data(),
-                    s.z.data(),
-                    s.vx.data(),
-                    s.vy.data(),
-                    s.vz.data(),
-                    0.0,
-                    0.0,
-                    m.controls.bulk_viscosity_q1,
-                    m.controls.bulk_viscosity_q2};
-    a.x0 = m.nodes.x.data();
-    a.y0 = m.nodes.y.data();
-    a.z0 = m.nodes.z.data();
-    for (auto& b : s.hex_blocks) {
-      HexMaterial hm;
-      hm.mat = &m.materials[b.material];
-      hm.hardening = hm.mat->hardening_curve >= 0 ? &m.curves[hm.mat->hardening_curve] : nullptr;
-      if (hm.mat->foam_loading_curve >= 0) hm.foam_loading = &m.curves[hm.mat->foam_loading_curve];
-      if (hm.mat->foam_unloading_curve >= 0)
-        hm.foam_unloading = &m.curves[hm.mat->foam_unloading_curve];
-      hex_forces(b, hm, a, 0, b.size(), scratch.data());
-    }
+    HexKernelArgs a = hex_kernel_args(m, s);
+    a.dt_prev = a.dt_prev2 = 0.0;
+    for (auto& b : s.hex_blocks)
+      hex_forces(b, hex_material(m, m.materials[b.material]), a, 0, b.size(), scratch.data());
     scale(m, s);
   }
 

@@ -135,13 +135,7 @@ void Solver::build_blocks() {
     offset += b.size();
     b.resize_state();
     const Material& mat = m.materials[b.material];
-    HexMaterial hm;
-    hm.mat = &mat;
-    hm.hardening = mat.hardening_curve >= 0 ? &m.curves[mat.hardening_curve] : nullptr;
-    // Foam curves (fe/foam.hpp).
-    if (mat.foam_loading_curve >= 0) hm.foam_loading = &m.curves[mat.foam_loading_curve];
-    if (mat.foam_unloading_curve >= 0) hm.foam_unloading = &m.curves[mat.foam_unloading_curve];
-    hex_materials_.push_back(hm);
+    hex_materials_.push_back(hex_material(m, mat));
     if (is_foam(mat.kind)) foam_prepare(b, m.nodes.x.data(), m.nodes.y.data(), m.nodes.z.data());
   }
   s.hex_force.assign(24 * offset, 0.0);
@@ -258,22 +252,36 @@ void Solver::add_default_channels() {
   }
 }
 
+HexMaterial hex_material(const Model& m, const Material& mat) {
+  HexMaterial hm;
+  hm.mat = &mat;
+  hm.hardening = mat.hardening_curve >= 0 ? &m.curves[mat.hardening_curve] : nullptr;
+  // Foam curves (fe/foam.hpp).
+  if (mat.foam_loading_curve >= 0) hm.foam_loading = &m.curves[mat.foam_loading_curve];
+  if (mat.foam_unloading_curve >= 0) hm.foam_unloading = &m.curves[mat.foam_unloading_curve];
+  return hm;
+}
+
+HexKernelArgs hex_kernel_args(const Model& m, const State& s) {
+  HexKernelArgs a{s.x.data(),
+                  s.y.data(),
+                  s.z.data(),
+                  s.vx.data(),
+                  s.vy.data(),
+                  s.vz.data(),
+                  s.dt_prev,
+                  s.dt_prev2,
+                  m.controls.bulk_viscosity_q1,
+                  m.controls.bulk_viscosity_q2};
+  a.x0 = m.nodes.x.data();
+  a.y0 = m.nodes.y.data();
+  a.z0 = m.nodes.z.data();
+  return a;
+}
+
 void Solver::element_forces() {
   State& s = state_;
-  HexKernelArgs args{s.x.data(),
-                     s.y.data(),
-                     s.z.data(),
-                     s.vx.data(),
-                     s.vy.data(),
-                     s.vz.data(),
-                     s.dt_prev,
-                     s.dt_prev2,
-                     model_.controls.bulk_viscosity_q1,
-                     model_.controls.bulk_viscosity_q2};
-  // Initial positions for the total-Lagrangian foams (fe/foam.hpp).
-  args.x0 = model_.nodes.x.data();
-  args.y0 = model_.nodes.y.data();
-  args.z0 = model_.nodes.z.data();
+  const HexKernelArgs args = hex_kernel_args(model_, s);
   for (size_t bi = 0; bi < s.hex_blocks.size(); ++bi) {
     HexBlock& b = s.hex_blocks[bi];
     const size_t n = b.size();

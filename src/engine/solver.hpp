@@ -25,7 +25,8 @@ class Observer {
  public:
   virtual ~Observer() = default;
   virtual void on_start(const Model&, const State&, const std::vector<Channel>&) {}
-  virtual void on_history(const Model&, const State&, double /*t*/, const std::vector<double>& /*values*/) {}
+  virtual void on_history(const Model&, const State&, double /*t*/,
+                          const std::vector<double>& /*values*/) {}
   virtual void on_energy(const Model&, const State&) {}
   virtual void on_field(const Model&, const State&) {}
   virtual void on_progress(const Model&, const State&, double /*wall_s*/) {}
@@ -46,6 +47,12 @@ class RunFailure : public NumericalFailure {
   explicit RunFailure(FailureInfo f) : NumericalFailure(f.reason), info(std::move(f)) {}
   FailureInfo info;
 };
+
+// The solid kernel's view of a material (its curves resolved) and of the state at t(n) (with the
+// initial positions the total-Lagrangian foams need): what the solver and the mass scaling's
+// first pass both hand to hex_forces.
+HexMaterial hex_material(const Model& m, const Material& mat);
+HexKernelArgs hex_kernel_args(const Model& m, const State& s);
 
 struct RunOptions {
   double end_time = 0;  // 0: the model's

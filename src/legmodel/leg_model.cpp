@@ -53,7 +53,8 @@ const Segment kSegments[] = {
     {"flesh", {"plantar_tissue"}},
 };
 
-double d_hourglass(const DataTree& d, const std::string& key) {
+// A hourglass coefficient from the data, in the range crash practice uses for stiffness forms.
+double hourglass_coefficient(const DataTree& d, const std::string& key) {
   const double q = d.num(key);
   if (!(q > 0 && q <= 0.15))
     throw InputError(fmt::format("{}: {} must be in (0, 0.15] (got {})", d.file, key, q));
@@ -439,8 +440,9 @@ LegHandles build_leg(Model& m, const LegOptions& opt) {
   // practice for soft foams); the viscous default took 40 % of the internal energy in trl-toe-4.
   for (auto& p : m.parts)
     if (p.name == "plantar_tissue")
-      p.hourglass = HourglassControl{HourglassForm::stiffness,
-                                     d_hourglass(h.data, "plantar_tissue.hourglass_coefficient")};
+      p.hourglass =
+          HourglassControl{HourglassForm::stiffness,
+                           hourglass_coefficient(h.data, "plantar_tissue.hourglass_coefficient")};
   define_forefoot(m, h, opt.side);
   define_ligaments(m, h);
   define_muscles(m, h);

@@ -157,6 +157,19 @@ RigidBodyDef plate_body(const Model& m, int64_t id, const std::string& name,
   return b;
 }
 
+// A rig plate's joint to ground (body B), at the plate's centre of gravity.
+JointDef ground_joint(int64_t id, const std::string& name, JointKind kind,
+                      const RigidBodyDef& plate) {
+  JointDef j;
+  j.id = id;
+  j.name = name;
+  j.kind = kind;
+  j.body_a = plate.id;
+  j.body_b = 0;
+  j.point = plate.cg;
+  return j;
+}
+
 ContactDef part_contact(int64_t id, const std::string& title, std::vector<int64_t> slave,
                         std::vector<int64_t> master, double friction) {
   ContactDef c;
@@ -363,13 +376,7 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   RigidBodyDef plate =
       plate_body(m, ids::bodies + 1, "footplate", plate_nodes, rig.num("uva.footplate_mass"));
   m.rigid.bodies.push_back(plate);
-  JointDef fj;
-  fj.id = 100;
-  fj.name = "footplate";
-  fj.kind = JointKind::translational;
-  fj.body_a = plate.id;
-  fj.body_b = 0;
-  fj.point = plate.cg;
+  JointDef fj = ground_joint(100, "footplate", JointKind::translational, plate);
   fj.axis = normal;
   // Clamping: the test's initial footplate force, ramped over 60 % of the clamping time, then
   // the pulse as the plate's velocity towards the knee.
@@ -437,14 +444,7 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
   RigidBodyDef kp =
       plate_body(m, ids::bodies + 2, "kneeplate", kbk.layer(0), rig.num("uva.kneeplate_mass"));
   m.rigid.bodies.push_back(kp);
-  JointDef kj;
-  kj.id = 101;
-  kj.name = "kneeplate";
-  kj.kind = JointKind::locked;
-  kj.body_a = kp.id;
-  kj.body_b = 0;
-  kj.point = kp.cg;
-  m.rigid.joints.push_back(kj);
+  m.rigid.joints.push_back(ground_joint(101, "kneeplate", JointKind::locked, kp));
 
   // Femur load bolt: a spring along the femur from the potted stump to the rig.
   Vec3 stump, axis;
