@@ -2,6 +2,7 @@
 // Programmatic contact models for the tests (SI units): boxes of hexahedra as separate parts.
 #include <cmath>
 #include <string>
+#include "../engine/model_builder.hpp"  // add_curve
 
 #include <gtest/gtest.h>
 
@@ -60,15 +61,6 @@ inline int32_t add_box(Model& m, int64_t part, Vec3 origin, Vec3 size, int nx, i
       }
   m.index_nodes();
   return first;
-}
-
-inline int add_curve(Model& m, std::vector<double> x, std::vector<double> y) {
-  Curve c;
-  c.id = static_cast<int64_t>(m.curves.size()) + 1;
-  c.x = std::move(x);
-  c.y = std::move(y);
-  m.curves.push_back(std::move(c));
-  return static_cast<int>(m.curves.size()) - 1;
 }
 
 inline std::vector<int32_t> part_nodes(const Model& m, int64_t part) {

@@ -3,11 +3,13 @@
 
 #include <cmath>
 
+#include "../engine/model_builder.hpp"
 #include "discrete/muscle.hpp"
 #include "engine/component.hpp"
 #include "engine/solver.hpp"
 
 using namespace legsim;
+using legsim::test::add_curve;
 
 namespace {
 
@@ -22,15 +24,6 @@ Model line_model(std::vector<double> xs, double end_time) {
   m.controls.end_time = end_time;
   m.index_nodes();
   return m;
-}
-
-int add_curve(Model& m, std::vector<double> x, std::vector<double> y) {
-  Curve c;
-  c.id = static_cast<int64_t>(m.curves.size()) + 1;
-  c.x = std::move(x);
-  c.y = std::move(y);
-  m.curves.push_back(std::move(c));
-  return static_cast<int>(m.curves.size()) - 1;
 }
 
 DiscreteElementDef element(DiscreteKind kind, int32_t a, int32_t b, int64_t id = 1) {

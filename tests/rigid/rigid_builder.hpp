@@ -2,6 +2,7 @@
 // Programmatic rigid-body models for the tests (SI units).
 #include <cmath>
 #include <functional>
+#include "../engine/model_builder.hpp"  // add_curve
 
 #include "engine/model.hpp"
 #include "engine/solver.hpp"
@@ -26,15 +27,6 @@ inline Mat3 diag(double a, double b, double c) {
   m(1, 1) = b;
   m(2, 2) = c;
   return m;
-}
-
-inline int add_test_curve(Model& m, std::vector<double> x, std::vector<double> y) {
-  Curve c;
-  c.id = static_cast<int64_t>(m.curves.size()) + 1;
-  c.x = std::move(x);
-  c.y = std::move(y);
-  m.curves.push_back(std::move(c));
-  return static_cast<int>(m.curves.size()) - 1;
 }
 
 // Complete elliptic integral of the first kind K(k) by the arithmetic-geometric mean

@@ -184,7 +184,7 @@ TEST(Tied, RigidPartCarriesElasticSolidPart) {
   JointMotion mo;
   mo.dof = 2;
   mo.kind = JointMotionKind::velocity;
-  mo.curve = add_test_curve(m, {0, 1}, {1, 1});
+  mo.curve = add_curve(m, {0, 1}, {1, 1});
   j.motions.push_back(mo);
   m.rigid.joints.push_back(j);
   m.controls.end_time = 1;
@@ -257,7 +257,7 @@ TEST(Tied, NodalRigidBodyCarriesShellPart) {
   JointMotion mo;
   mo.dof = 2;
   mo.kind = JointMotionKind::velocity;
-  mo.curve = add_test_curve(m, {0, 1}, {1, 1});
+  mo.curve = add_curve(m, {0, 1}, {1, 1});
   j.motions.push_back(mo);
   m.rigid.joints.push_back(j);
   m.controls.end_time = 1;

@@ -100,7 +100,7 @@ TEST(Translational, PrescribedDisplacementFollowedExactly) {
   }
   tx.push_back(1.0);
   dx.push_back(0.0);
-  mo.curve = add_test_curve(m, tx, dx);
+  mo.curve = add_curve(m, tx, dx);
   j.motions.push_back(mo);
   j.output_frame = JointFrame::global;
   m.rigid.joints.push_back(j);
