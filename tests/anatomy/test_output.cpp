@@ -1,10 +1,12 @@
 // Output files: keyword deck and .vtu content, determinism, report, and the CLI subcommand.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "anatomy/anatomy_command.hpp"
 #include "anatomy/writers.hpp"
@@ -22,7 +24,8 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 std::filesystem::path tmp(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / "legsim_anatomy_test_out";
+  auto d = std::filesystem::temp_directory_path() /
+           ("legsim_anatomy_test_out_" + std::to_string(::getpid()));
   std::filesystem::create_directories(d);
   return d / name;
 }

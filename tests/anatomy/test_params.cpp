@@ -1,10 +1,12 @@
 // Parameter loading: presets from ANSUR II, overrides, data-folder override, error reporting.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 
 #include "anatomy/params.hpp"
 #include "core/error.hpp"
@@ -68,7 +70,10 @@ TEST(AnatomyParams, StatureOverrideFollowsAnsurFits) {
 class DataDir : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / "legsim_anatomy_test_data";
+    // One folder per process: ctest runs the DataDir tests in parallel, and one's TearDown would
+    // remove the other's files.
+    dir_ = std::filesystem::temp_directory_path() /
+           ("legsim_anatomy_test_data_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_ / "anatomy");
     const char* old = std::getenv("LEGSIM_DATA_DIR");
     had_ = old != nullptr;
