@@ -179,7 +179,10 @@ plantar_tissue:
   loading_modulus: {value: 0.9e6, source: "thesis: 0.9 MPa"}
   unloading_modulus: {value: 0.009e6, source: "thesis: 0.009 MPa"}
   hysteresis_slope: {value: 90.0e6, source: "thesis: 90 MPa"}
-  # Stiffness-form hourglass control on the loading tangent (fe/foam.hpp).
+  # Solid formulation: 1, the thesis's one-point hexahedra, with stiffness-form hourglass
+  # control on the loading tangent (fe/foam.hpp); 2, fully integrated (2x2x2 Gauss points,
+  # fe/foam_full.cpp: no hourglass modes, the coefficient below is then unused).
+  element_formulation: {value: 1, source: "thesis: one-point hexahedra (legsim option: 2)"}
   hourglass_coefficient: {value: 0.05, source: "crash practice for soft foams (LS-DYNA IHQ 4-5 with QM 0.03-0.05): placeholder"}
 
 contacts:

@@ -109,11 +109,31 @@ void Model::finalize() {
       throw InputError(p.where,
                        fmt::format("part {}: section {} is not defined", p.id, p.section_id));
   }
+  std::vector<bool> checked(parts.size(), false);
   for (size_t e = 0; e < hexes.size(); ++e) {
-    if (part_index(hexes.part_id[e]) < 0)
+    const int p = part_index(hexes.part_id[e]);
+    if (p < 0)
       throw InputError(
           e < hexes.where.size() ? hexes.where[e] : SourceLocation{},
           fmt::format("solid element {}: part {} is not defined", hexes.id[e], hexes.part_id[e]));
+    if (checked[p] || parts[p].section < 0) continue;
+    checked[p] = true;
+    // Solid formulations: 1, the one-point hexahedron; 2, fully integrated, for the foams (fe/
+    // foam_full.cpp), whose zero Poisson's ratio needs no selective reduction.
+    const Section& sec = sections[parts[p].section];
+    const Material& mat = materials[parts[p].material];
+    if (sec.kind != SectionKind::solid) continue;
+    if (sec.element_formulation != 1 && sec.element_formulation != 2)
+      throw InputError(sec.where,
+                       fmt::format("section {}: solid element formulation {} is not available "
+                                   "(1: one-point hexahedron, 2: fully integrated, foams only)",
+                                   sec.id, sec.element_formulation));
+    if (sec.element_formulation == 2 && mat.kind != MaterialKind::hysteretic_foam &&
+        mat.kind != MaterialKind::low_density_foam && mat.kind != MaterialKind::rigid)
+      throw InputError(sec.where,
+                       fmt::format("section {}: the fully integrated solid (ELFORM 2) is available "
+                                   "for foam materials only, and part {} uses material {}",
+                                   sec.id, parts[p].id, mat.id));
   }
   for (size_t e = 0; e < shells.size(); ++e) {
     if (part_index(shells.part_id[e]) < 0)

@@ -111,6 +111,8 @@ void Solver::build_blocks() {
       b.part = p;
       b.material = m.parts[p].material;
       b.hourglass = m.parts[p].hourglass.value_or(m.controls.hourglass);
+      const int sec = m.parts[p].section;
+      b.full_integration = sec >= 0 && m.sections[sec].element_formulation == 2;
       s.hex_blocks.push_back(std::move(b));
     }
     HexBlock& b = s.hex_blocks[block_of_part[p]];

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fe/foam_kernel.hpp"
+#include "fe/hex_shape.hpp"
+
 namespace legsim {
 
 FoamLaw::FoamLaw(const Material& m, const Curve* load_curve, const Curve* unload_curve)
@@ -108,51 +111,9 @@ void symmetric_eigen3_from(const double a_in[3][3], double w[3], double v[3][3])
 }
 
 namespace {
-// Natural coordinates of the nodes (LS-DYNA node order).
-constexpr double kXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
-constexpr double kEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
-constexpr double kZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
-
-// J_ij = d p_i / d xi_j at the element centre = (1/8) sum_I p_Ii xi_Ij for nodal vectors p.
-void centre_jacobian(const double px[8], const double py[8], const double pz[8], double j[3][3]) {
-  const double* p[3] = {px, py, pz};
-  for (int i = 0; i < 3; ++i) {
-    double s0 = 0, s1 = 0, s2 = 0;
-    for (int n = 0; n < 8; ++n) {
-      s0 += p[i][n] * kXi[n];
-      s1 += p[i][n] * kEta[n];
-      s2 += p[i][n] * kZeta[n];
-    }
-    j[i][0] = 0.125 * s0;
-    j[i][1] = 0.125 * s1;
-    j[i][2] = 0.125 * s2;
-  }
-}
-
-// Inverse of a 3x3 matrix; returns its determinant (the inverse is left unset when it is 0).
-double invert3(const double m[3][3], double r[3][3]) {
-  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-  const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-  const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-  const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
-  if (det == 0.0) return det;
-  const double inv = 1.0 / det;
-  r[0][0] = c00 * inv;
-  r[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv;
-  r[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv;
-  r[1][0] = c01 * inv;
-  r[1][1] = (m[0][0] * m[2][2] - m[0][2] * m[2][0]) * inv;
-  r[1][2] = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) * inv;
-  r[2][0] = c02 * inv;
-  r[2][1] = (m[0][1] * m[2][0] - m[0][0] * m[2][1]) * inv;
-  r[2][2] = (m[0][0] * m[1][1] - m[0][1] * m[1][0]) * inv;
-  return det;
-}
-
-void mat_mul3(const double a[3][3], const double b[3][3], double c[3][3]) {
-  for (int i = 0; i < 3; ++i)
-    for (int k = 0; k < 3; ++k) c[i][k] = a[i][0] * b[0][k] + a[i][1] * b[1][k] + a[i][2] * b[2][k];
-}
+using hex_shape::centre_jacobian;
+using hex_shape::invert3;
+using hex_shape::mat_mul3;
 
 // Hourglass base vectors (Flanagan & Belytschko 1981), LS-DYNA node order.
 constexpr double kGamma[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
@@ -162,11 +123,12 @@ constexpr double kGamma[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
 }  // namespace
 
 void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double* z0) {
+  if (b.full_integration) return foam_full_prepare(b, x0, y0, z0);
   b.history.assign(kFoamHistory * b.size(), 0.0);
   for (size_t e = 0; e < b.size(); ++e) {
     double* h = &b.history[kFoamHistory * e];
     for (int i = 0; i < 3; ++i) h[6 + 3 * i + i] = 1.0;  // basis: the global axes
-    double px[8], py[8], pz[8], j0[3][3], ji[3][3];
+    double px[8], py[8], pz[8], j0[3][3], ji[3][3] = {};
     for (int n = 0; n < 8; ++n) {
       const int32_t k = b.conn[8 * e + n];
       px[n] = x0[k];
@@ -183,6 +145,7 @@ void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double*
 
 HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
                                 size_t begin, size_t end, double* force) {
+  if (b.full_integration) return foam_full_hex_forces(b, hm, a, begin, end, force);
   HexKernelStatus status;
   const Material& mat = *hm.mat;
   const FoamLaw law(mat, mat.foam_loading_curve >= 0 ? hm.foam_loading : nullptr,
@@ -198,20 +161,10 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
       b.dt_stable[e] = 1e30;
       continue;
     }
-    const int32_t* cn = &b.conn[8 * e];
-    double xe[8], ye[8], ze[8], vx[8], vy[8], vz[8], xm[8], ym[8], zm[8];
-    for (int n = 0; n < 8; ++n) {
-      const int32_t k = cn[n];
-      xe[n] = a.x[k];
-      ye[n] = a.y[k];
-      ze[n] = a.z[k];
-      vx[n] = a.vx[k];
-      vy[n] = a.vy[k];
-      vz[n] = a.vz[k];
-      xm[n] = xe[n] - 0.5 * dt * vx[n];
-      ym[n] = ye[n] - 0.5 * dt * vy[n];
-      zm[n] = ze[n] - 0.5 * dt * vz[n];
-    }
+    foam_kernel::ElementNodes en;
+    en.gather(&b.conn[8 * e], a, dt);
+    const double *xe = en.x, *ye = en.y, *ze = en.z, *vx = en.vx, *vy = en.vy, *vz = en.vz;
+    const double *xm = en.xm, *ym = en.ym, *zm = en.zm;
     double bn[3][8];
     const double vn = hex_centre_gradients(xe, ye, ze, bn);
     if (!(vn > 0)) {
@@ -229,7 +182,7 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
     double d[3][3] = {};
     double vm = vn;
     {
-      double jm[3][3], jmi[3][3], jv[3][3];
+      double jm[3][3], jmi[3][3] = {}, jv[3][3];
       centre_jacobian(xm, ym, zm, jm);
       const double detm = invert3(jm, jmi);
       if (detm > 0) {
@@ -273,31 +226,11 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
       s[c] = v + eta * d[ii[c]][jj[c]];
     }
     // Stable step and bulk viscosity as the hexahedron (hex8.cpp), with the current tangent.
-    double g00 = 0, g11 = 0, g22 = 0, g01 = 0, g12 = 0, g02 = 0;
-    for (int n = 0; n < 8; ++n) {
-      g00 += bn[0][n] * bn[0][n];
-      g11 += bn[1][n] * bn[1][n];
-      g22 += bn[2][n] * bn[2][n];
-      g01 += bn[0][n] * bn[1][n];
-      g12 += bn[1][n] * bn[2][n];
-      g02 += bn[0][n] * bn[2][n];
-    }
-    const double gmax =
-        std::max({g00 + std::abs(g01) + std::abs(g02), g11 + std::abs(g01) + std::abs(g12),
-                  g22 + std::abs(g02) + std::abs(g12)});
-    const double lc = 1.0 / std::sqrt(2.0 * gmax);
     const double rho = rho0 / J;
-    const double c = std::sqrt(tangent / rho0);
     const double trd = d[0][0] + d[1][1] + d[2][2];
-    double q = 0, qv = 0;
-    if (trd < 0) {
-      q = rho * lc * (a.q1 * lc * trd * trd - a.q2 * c * trd);
-      qv = a.q1 * lc * -trd + a.q2 * c;
-    }
-    // The viscous stress adds a diffusion limit dt <= lc^2 rho / (2 eta) to the wave limit.
-    double dts = lc / (qv + std::sqrt(qv * qv + c * c));
-    if (eta > 0) dts = std::min(dts, lc * lc * rho / (2.0 * eta));
-    b.dt_stable[e] = dts;
+    const auto sv = foam_kernel::step_and_viscosity(bn, tangent, rho0, rho, trd, a.q1, a.q2, eta);
+    const double q = sv.q, c = std::sqrt(tangent / rho0);
+    b.dt_stable[e] = sv.dt_stable;
     double work = 0;
     const double dv[6] = {d[0][0], d[1][1], d[2][2], d[0][1], d[1][2], d[2][0]};
     for (int cc = 0; cc < 3; ++cc) work += 0.5 * (b.stress[cc][e] + s[cc]) * dv[cc];

@@ -74,14 +74,25 @@ struct FoamLaw {
 // The last entry is the stiffness of the stiffness hourglass control in the last cycle.
 inline constexpr int kFoamHistory = 6 + 9 + 9 + 1;
 
+// Fully integrated foam blocks (HexBlock::full_integration) keep that state per Gauss point, with
+// the point's Cauchy stress of the last cycle (for the work increment) after it.
+inline constexpr int kFoamPointHistory = 6 + 9 + 9 + 6;
+inline constexpr int kFoamFullHistory = 8 * kFoamPointHistory;
+
 // Sizes and fills the foam state of a block from the initial positions (once, before the run).
 void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double* z0);
+void foam_full_prepare(HexBlock& b, const double* x0, const double* y0, const double* z0);
 
 // hex_forces for foam blocks: the one-point hexahedron of hex8.cpp (gradients, Flanagan-
 // Belytschko hourglass control, bulk viscosity, stable step, work) with the stress from the
 // total deformation; needs foam_prepare.
 HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
                                 size_t begin, size_t end, double* force);
+
+// The same law at the 2x2x2 Gauss points (fe/foam_full.cpp): each point has its own deformation
+// gradient and history; the stable step and bulk viscosity are the one-point element's.
+HexKernelStatus foam_full_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
+                                     size_t begin, size_t end, double* force);
 
 // Eigenvalues and eigenvectors (columns of v) of a symmetric 3x3 matrix by cyclic Jacobi
 // rotations; eigenvalues ascending.

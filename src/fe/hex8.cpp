@@ -6,17 +6,14 @@
 #include <utility>
 
 #include "fe/foam.hpp"
+#include "fe/hex_shape.hpp"
 #include "fe/j2.hpp"
 
 namespace legsim {
 
-namespace {
-
-// Natural coordinates of the nodes (LS-DYNA node order).
-constexpr double kXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
-constexpr double kEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
-constexpr double kZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
-}  // namespace
+using hex_shape::kEta;
+using hex_shape::kXi;
+using hex_shape::kZeta;
 
 void HexBlock::resize_state() {
   const size_t n = size();
@@ -49,23 +46,10 @@ double hex_centre_gradients(const double xe[8], const double ye[8], const double
   }
   for (auto& r : j)
     for (double& v : r) v *= 0.125;
-  const double c00 = j[1][1] * j[2][2] - j[1][2] * j[2][1];
-  const double c01 = j[1][2] * j[2][0] - j[1][0] * j[2][2];
-  const double c02 = j[1][0] * j[2][1] - j[1][1] * j[2][0];
-  const double det = j[0][0] * c00 + j[0][1] * c01 + j[0][2] * c02;
-  if (!(det > 0)) return det * 8.0;
-  const double inv = 1.0 / det;
   // Jinv = adj(J) / det, with Jinv_ji the derivative of natural coordinate j w.r.t. x_i.
-  double ji[3][3];
-  ji[0][0] = c00 * inv;
-  ji[0][1] = (j[0][2] * j[2][1] - j[0][1] * j[2][2]) * inv;
-  ji[0][2] = (j[0][1] * j[1][2] - j[0][2] * j[1][1]) * inv;
-  ji[1][0] = c01 * inv;
-  ji[1][1] = (j[0][0] * j[2][2] - j[0][2] * j[2][0]) * inv;
-  ji[1][2] = (j[0][2] * j[1][0] - j[0][0] * j[1][2]) * inv;
-  ji[2][0] = c02 * inv;
-  ji[2][1] = (j[0][1] * j[2][0] - j[0][0] * j[2][1]) * inv;
-  ji[2][2] = (j[0][0] * j[1][1] - j[0][1] * j[1][0]) * inv;
+  double ji[3][3] = {};
+  const double det = hex_shape::invert3(j, ji);
+  if (!(det > 0)) return det * 8.0;
   for (int n = 0; n < 8; ++n) {
     const double nx = 0.125 * kXi[n], ny = 0.125 * kEta[n], nz = 0.125 * kZeta[n];
     for (int i = 0; i < 3; ++i) b[i][n] = ji[0][i] * nx + ji[1][i] * ny + ji[2][i] * nz;

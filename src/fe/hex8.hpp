@@ -22,6 +22,9 @@ struct HexBlock {
   int part = -1;      // index into Model::parts
   int material = -1;  // index into Model::materials
   HourglassControl hourglass;
+  // 2x2x2 Gauss points instead of one (LS-DYNA solid ELFORM 2; foams only, fe/foam.hpp): no
+  // hourglass modes, so no hourglass control.
+  bool full_integration = false;
   size_t offset = 0;  // first element's slot in the global element-force array (24 doubles each)
 
   std::vector<int32_t> conn;     // 8 node indices per element

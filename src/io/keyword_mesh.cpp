@@ -275,6 +275,8 @@ void read_section_solid(const KeywordBlock& b, KeywordContext& ctx) {
     s.id = f.integer(0);
     check_new_section(ctx, s.id, f.where(0), "*SECTION_SOLID");
     s.kind = SectionKind::solid;
+    // ELFORM 1 (one-point) or 2 (fully integrated, foams); Model::finalize rejects the others at
+    // this card.
     s.element_formulation = static_cast<int>(f.integer(1, 1));
     if (s.element_formulation == 0) s.element_formulation = 1;  // LS-DYNA: 0 means the default 1
     s.where = f.where(0);

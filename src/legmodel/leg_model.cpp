@@ -555,13 +555,20 @@ LegHandles build_leg(Model& m, const LegOptions& opt) {
   const HourglassControl bone_control{
       bone_hg == "stiffness" ? HourglassForm::stiffness : HourglassForm::viscous,
       hourglass_coefficient(h.data, "bones.hourglass.coefficient")};
+  // The plantar tissue's solid formulation: 1, one-point with hourglass control, or 2, fully
+  // integrated (fe/foam_full.cpp), which has no hourglass modes to control.
+  const int flesh_elform = static_cast<int>(h.data.num("plantar_tissue.element_formulation"));
+  if (flesh_elform != 1 && flesh_elform != 2)
+    throw InputError(fmt::format("{}: plantar_tissue.element_formulation must be 1 or 2 (got {})",
+                                 h.data.file, h.data.num("plantar_tissue.element_formulation")));
   for (auto& p : m.parts) {
     const Material& mat = m.materials[m.material_index(p.material_id)];
-    if (p.name == "plantar_tissue")
+    if (p.name == "plantar_tissue") {
       p.hourglass =
           HourglassControl{HourglassForm::stiffness,
                            hourglass_coefficient(h.data, "plantar_tissue.hourglass_coefficient")};
-    else if (mat.kind == MaterialKind::low_density_foam)
+      m.sections[m.section_index(p.section_id)].element_formulation = flesh_elform;
+    } else if (mat.kind == MaterialKind::low_density_foam)
       p.hourglass = HourglassControl{
           HourglassForm::stiffness,
           hourglass_coefficient(h.data, "bones.trabecular_crush.hourglass_coefficient")};

@@ -240,3 +240,29 @@ TEST(LegModel, BoneHourglassFormComesFromTheData) {
     EXPECT_NE(std::string(e.what()).find("bones.hourglass.form"), std::string::npos) << e.what();
   }
 }
+
+// The plantar tissue's solid formulation comes from the data: the thesis's one-point hexahedra by
+// default, the fully integrated ones (LS-DYNA ELFORM 2, fe/foam_full.cpp) on request, and
+// anything else is an error naming the file and the key.
+TEST(LegModel, PlantarTissueFormulationComesFromTheData) {
+  const auto elform = [](const char* overrides) {
+    Model m;
+    legmodel::LegOptions o;
+    if (overrides) o.data_overrides = YAML::Load(overrides);
+    legmodel::build_leg(m, o);
+    for (const auto& p : m.parts)
+      if (p.name == "plantar_tissue")
+        return m.sections[m.section_index(p.section_id)].element_formulation;
+    return -1;
+  };
+  EXPECT_EQ(elform(nullptr), 1);
+  EXPECT_EQ(elform("plantar_tissue: {element_formulation: {value: 2}}"), 2);
+  try {
+    elform("plantar_tissue: {element_formulation: {value: 3}}");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("leg-model.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("plantar_tissue.element_formulation"), std::string::npos)
+        << e.what();
+  }
+}

@@ -69,45 +69,52 @@ TEST(FoamLaw, LoadingUnloadingLoopFollowsTheCurves) {
 
 // The same loop on a solid cube under slow uniaxial compression to 50 % and back: the nominal
 // stress at the peak is the loading modulus times the strain, and the energy the element absorbs
-// (its internal energy after the loop) is the loop's area times the volume, within 2 %.
+// (its internal energy after the loop) is the loop's area times the volume, within 2 %. The same
+// for the one-point element and the fully integrated one (fe/foam_full.cpp, ELFORM 2), whose
+// eight Gauss points all see the homogeneous strain.
 TEST(FoamSolid, CompressionLoopAbsorbsTheHysteresisEnergy) {
-  const double h = 0.01, em = 0.5, T = 0.04;
-  Model m = test::box_model({h, h, h}, 1, 1, 1, 0.9e6, 0.0, 1000);
-  m.materials[0] = plantar();
-  NodalConstraint bottom;
-  bottom.nodes = test::nodes_where(m, [](double, double, double z) { return z < 1e-9; });
-  bottom.dofs = dof_z;
-  m.constraints.push_back(bottom);
-  NodalConstraint corner;
-  corner.nodes = {0};
-  corner.dofs = dof_x | dof_y;
-  m.constraints.push_back(corner);
-  std::vector<double> ts, ds;
-  for (int i = 0; i <= 400; ++i) {
-    const double t = T * i / 400.0;
-    ts.push_back(t);
-    ds.push_back(-em * h * 0.5 * (1 - std::cos(2 * M_PI * t / T)));  // smooth in and out
+  for (int elform : {1, 2}) {
+    SCOPED_TRACE(elform);
+    const double h = 0.01, em = 0.5, T = 0.04;
+    Model m = test::box_model({h, h, h}, 1, 1, 1, 0.9e6, 0.0, 1000);
+    m.materials[0] = plantar();
+    m.sections[0].element_formulation = elform;
+    NodalConstraint bottom;
+    bottom.nodes = test::nodes_where(m, [](double, double, double z) { return z < 1e-9; });
+    bottom.dofs = dof_z;
+    m.constraints.push_back(bottom);
+    NodalConstraint corner;
+    corner.nodes = {0};
+    corner.dofs = dof_x | dof_y;
+    m.constraints.push_back(corner);
+    std::vector<double> ts, ds;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = T * i / 400.0;
+      ts.push_back(t);
+      ds.push_back(-em * h * 0.5 * (1 - std::cos(2 * M_PI * t / T)));  // smooth in and out
+    }
+    const int c = test::add_curve(m, ts, ds);
+    PrescribedMotion pm;
+    pm.nodes = test::nodes_where(m, [&](double, double, double z) { return z > h - 1e-9; });
+    pm.component = 2;
+    pm.kind = MotionKind::displacement;
+    pm.curve = c;
+    m.prescribed.push_back(pm);
+    m.controls.bulk_viscosity_q1 = m.controls.bulk_viscosity_q2 = 0;
+    m.controls.end_time = T;
+    m.finalize();
+    Solver s(m);
+    ASSERT_EQ(s.state().hex_blocks[0].full_integration, elform == 2);
+    double peak = 0;
+    while (s.state().time < T - 1e-12) {
+      if (s.state().time + s.state().dt > T) s.state().dt = T - s.state().time;
+      s.cycle();
+      peak = std::min(peak, s.state().hex_blocks[0].stress[2][0]);
+    }
+    EXPECT_NEAR(-peak, 0.9e6 * em, 0.02 * 0.9e6 * em);
+    const double e_ref = loop_energy(0.9e6, 0.009e6, 90e6, em) * h * h * h;
+    EXPECT_NEAR(s.state().energy.internal, e_ref, 0.02 * e_ref);
   }
-  const int c = test::add_curve(m, ts, ds);
-  PrescribedMotion pm;
-  pm.nodes = test::nodes_where(m, [&](double, double, double z) { return z > h - 1e-9; });
-  pm.component = 2;
-  pm.kind = MotionKind::displacement;
-  pm.curve = c;
-  m.prescribed.push_back(pm);
-  m.controls.bulk_viscosity_q1 = m.controls.bulk_viscosity_q2 = 0;
-  m.controls.end_time = T;
-  m.finalize();
-  Solver s(m);
-  double peak = 0;
-  while (s.state().time < T - 1e-12) {
-    if (s.state().time + s.state().dt > T) s.state().dt = T - s.state().time;
-    s.cycle();
-    peak = std::min(peak, s.state().hex_blocks[0].stress[2][0]);
-  }
-  EXPECT_NEAR(-peak, 0.9e6 * em, 0.02 * 0.9e6 * em);
-  const double e_ref = loop_energy(0.9e6, 0.009e6, 90e6, em) * h * h * h;
-  EXPECT_NEAR(s.state().energy.internal, e_ref, 0.02 * e_ref);
 }
 
 // A pad of low-density foam (LS-DYNA *MAT_057 style: nominal stress vs strain curve) crushed to

@@ -1,0 +1,69 @@
+#pragma once
+// What the one-point (fe/foam.cpp) and fully integrated (fe/foam_full.cpp) foam kernels share:
+// the element's nodal data and its stable step and bulk viscosity.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "fe/hex8.hpp"
+
+namespace legsim::foam_kernel {
+
+// Positions at t(n), velocities at t(n-1/2) and the mid-step positions of one element's nodes.
+struct ElementNodes {
+  double x[8], y[8], z[8], vx[8], vy[8], vz[8], xm[8], ym[8], zm[8];
+
+  void gather(const int32_t* cn, const HexKernelArgs& a, double dt) {
+    for (int n = 0; n < 8; ++n) {
+      const int32_t k = cn[n];
+      x[n] = a.x[k];
+      y[n] = a.y[k];
+      z[n] = a.z[k];
+      vx[n] = a.vx[k];
+      vy[n] = a.vy[k];
+      vz[n] = a.vz[k];
+      xm[n] = x[n] - 0.5 * dt * vx[n];
+      ym[n] = y[n] - 0.5 * dt * vy[n];
+      zm[n] = z[n] - 0.5 * dt * vz[n];
+    }
+  }
+};
+
+struct StepAndViscosity {
+  double dt_stable = 0;  // s
+  double q = 0;          // bulk viscosity pressure, Pa
+};
+
+// As the hexahedron (hex8.cpp): the characteristic length from the centre gradients bn, the wave
+// speed from the current tangent, the bulk viscosity (q1 quadratic, q2 linear) in compression
+// (trd, the trace of the rate of deformation, < 0); the viscous stress eta D adds a diffusion
+// limit dt <= lc^2 rho / (2 eta) to the wave limit.
+inline StepAndViscosity step_and_viscosity(const double bn[3][8], double tangent, double rho0,
+                                           double rho, double trd, double q1, double q2,
+                                           double eta) {
+  double g00 = 0, g11 = 0, g22 = 0, g01 = 0, g12 = 0, g02 = 0;
+  for (int n = 0; n < 8; ++n) {
+    g00 += bn[0][n] * bn[0][n];
+    g11 += bn[1][n] * bn[1][n];
+    g22 += bn[2][n] * bn[2][n];
+    g01 += bn[0][n] * bn[1][n];
+    g12 += bn[1][n] * bn[2][n];
+    g02 += bn[0][n] * bn[2][n];
+  }
+  const double gmax =
+      std::max({g00 + std::abs(g01) + std::abs(g02), g11 + std::abs(g01) + std::abs(g12),
+                g22 + std::abs(g02) + std::abs(g12)});
+  const double lc = 1.0 / std::sqrt(2.0 * gmax);
+  const double c = std::sqrt(tangent / rho0);
+  StepAndViscosity out;
+  double qv = 0;
+  if (trd < 0) {
+    out.q = rho * lc * (q1 * lc * trd * trd - q2 * c * trd);
+    qv = q1 * lc * -trd + q2 * c;
+  }
+  out.dt_stable = lc / (qv + std::sqrt(qv * qv + c * c));
+  if (eta > 0) out.dt_stable = std::min(out.dt_stable, lc * lc * rho / (2.0 * eta));
+  return out;
+}
+
+}  // namespace legsim::foam_kernel
