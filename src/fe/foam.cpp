@@ -164,7 +164,6 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
     foam_kernel::ElementNodes en;
     en.gather(&b.conn[8 * e], a, dt);
     const double *xe = en.x, *ye = en.y, *ze = en.z, *vx = en.vx, *vy = en.vy, *vz = en.vz;
-    const double *xm = en.xm, *ym = en.ym, *zm = en.zm;
     double bn[3][8];
     const double vn = hex_centre_gradients(xe, ye, ze, bn);
     if (!(vn > 0)) {
@@ -177,23 +176,8 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
     double j0i[3][3];
     for (int i = 0; i < 3; ++i)
       for (int k = 0; k < 3; ++k) j0i[i][k] = h[15 + 3 * i + k];
-    // Rate of deformation at the mid-step configuration, L = (dv/dxi) (dx/dxi)^-1 at the centre
-    // (the centre gradients of hex8.cpp in product form).
-    double d[3][3] = {};
-    double vm = vn;
-    {
-      double jm[3][3], jmi[3][3] = {}, jv[3][3];
-      centre_jacobian(xm, ym, zm, jm);
-      const double detm = invert3(jm, jmi);
-      if (detm > 0) {
-        vm = 8.0 * detm;
-        centre_jacobian(vx, vy, vz, jv);
-        double l[3][3];
-        mat_mul3(jv, jmi, l);
-        for (int i = 0; i < 3; ++i)
-          for (int k = 0; k < 3; ++k) d[i][k] = 0.5 * (l[i][k] + l[k][i]);
-      }
-    }
+    double d[3][3];
+    const double vm = foam_kernel::centre_rate_of_deformation(en, vn, d);
     // Deformation gradient F = J J0^-1 at the centre and the left Cauchy-Green tensor F F^T.
     double jc[3][3], f[3][3];
     centre_jacobian(xe, ye, ze, jc);

@@ -155,18 +155,9 @@ HexKernelStatus foam_full_hex_forces(HexBlock& b, const HexMaterial& hm, const H
       continue;
     }
     // Stable step and bulk viscosity from the centre, as the one-point foam element.
-    double trd = 0, vmc = vc;
-    {
-      double jm[3][3], jmi[3][3] = {}, jv[3][3], l[3][3];
-      hex_shape::centre_jacobian(xm, ym, zm, jm);
-      const double detm = invert3(jm, jmi);
-      if (detm > 0) {
-        vmc = 8.0 * detm;
-        hex_shape::centre_jacobian(vx, vy, vz, jv);
-        mat_mul3(jv, jmi, l);
-        trd = l[0][0] + l[1][1] + l[2][2];
-      }
-    }
+    double dc[3][3];
+    const double vmc = foam_kernel::centre_rate_of_deformation(en, vc, dc);
+    const double trd = dc[0][0] + dc[1][1] + dc[2][2];
     const double rho = rho0 * b.volume0[e] / vol;
     const auto sv = foam_kernel::step_and_viscosity(bn, tangent, rho0, rho, trd, a.q1, a.q2, eta);
     const double q = sv.q;

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "fe/hex8.hpp"
+#include "fe/hex_shape.hpp"
 
 namespace legsim::foam_kernel {
 
@@ -28,6 +29,23 @@ struct ElementNodes {
     }
   }
 };
+
+// Rate of deformation d at the mid-step configuration, L = (dv/dxi) (dx/dxi)^-1 at the centre
+// (the centre gradients of hex8.cpp in product form); returns the mid-step centre volume, or
+// `fallback` (with d = 0) where that configuration is degenerate.
+inline double centre_rate_of_deformation(const ElementNodes& en, double fallback, double d[3][3]) {
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) d[i][k] = 0.0;
+  double jm[3][3], jmi[3][3] = {}, jv[3][3], l[3][3];
+  hex_shape::centre_jacobian(en.xm, en.ym, en.zm, jm);
+  const double detm = hex_shape::invert3(jm, jmi);
+  if (!(detm > 0)) return fallback;
+  hex_shape::centre_jacobian(en.vx, en.vy, en.vz, jv);
+  hex_shape::mat_mul3(jv, jmi, l);
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) d[i][k] = 0.5 * (l[i][k] + l[k][i]);
+  return 8.0 * detm;
+}
 
 struct StepAndViscosity {
   double dt_stable = 0;  // s
