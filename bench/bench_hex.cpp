@@ -1,5 +1,6 @@
 // The solid element force loop: nanoseconds per hexahedron per cycle on about 50,000 elements,
-// elastic and elastic-plastic (every element yielding; stiffness and viscous hourglass control),
+// elastic and elastic-plastic (every element yielding; stiffness and viscous hourglass control)
+// and the plantar-tissue foam (its batch kernel and the element-at-a-time one it vectorises),
 // 1 and 2 threads. The figure reported is the element kernel alone (kinematics, material,
 // hourglass, force slots); BM_HexCycle adds the rest of the cycle (assembly, velocity and
 // position updates, energies).
@@ -13,13 +14,17 @@
 #include <vector>
 
 #include "engine/solver.hpp"
+#include "fe/foam.hpp"
 #include "fe/hex8.hpp"
 
 using namespace legsim;
 
 namespace {
 
-Model block(bool plastic, HourglassForm form = HourglassForm::stiffness) {
+enum class Law { elastic, plastic, foam };
+
+Model block(Law law, HourglassForm form = HourglassForm::stiffness) {
+  const bool plastic = law == Law::plastic;
   const int n = 37;  // 37^3 = 50,653 elements
   Model m;
   const double h = 1e-3;
@@ -47,6 +52,15 @@ Model block(bool plastic, HourglassForm form = HourglassForm::stiffness) {
   mat.poisson = 0.3;
   mat.yield_stress = 1e6;  // low: a stretching block yields in every element every cycle
   mat.tangent_modulus = 1e8;
+  if (law == Law::foam) {  // the thesis plantar tissue (leg-model.yaml)
+    mat.kind = MaterialKind::hysteretic_foam;
+    mat.density = 1000;
+    mat.youngs = 0.9e6;
+    mat.poisson = 0;
+    mat.foam_loading_modulus = 0.9e6;
+    mat.foam_unloading_modulus = 0.009e6;
+    mat.hysteresis_slope = 90e6;
+  }
   m.materials.push_back(mat);
   m.sections.push_back(Section{});
   m.sections.back().id = 1;
@@ -71,12 +85,19 @@ Model block(bool plastic, HourglassForm form = HourglassForm::stiffness) {
   return m;
 }
 
-void run_kernel(benchmark::State& st, bool plastic, HourglassForm form) {
+using Kernel = HexKernelStatus (*)(HexBlock&, const HexMaterial&, const HexKernelArgs&, size_t,
+                                   size_t, double*);
+
+void run_kernel(benchmark::State& st, Law law, HourglassForm form, Kernel kernel = hex_forces) {
 #ifdef _OPENMP
   omp_set_num_threads(static_cast<int>(st.range(0)));
 #endif
-  static Model me = block(false), mp = block(true), mpv = block(true, HourglassForm::viscous);
-  const Model& m = !plastic ? me : form == HourglassForm::stiffness ? mp : mpv;
+  static Model me = block(Law::elastic), mp = block(Law::plastic),
+               mpv = block(Law::plastic, HourglassForm::viscous), mf = block(Law::foam);
+  const Model& m = law == Law::elastic                ? me
+                   : law == Law::foam                 ? mf
+                   : form == HourglassForm::stiffness ? mp
+                                                      : mpv;
   Solver s(m);
   s.cycle();  // stresses in place, yielding begun
   State& state = s.state();
@@ -89,13 +110,14 @@ void run_kernel(benchmark::State& st, bool plastic, HourglassForm form) {
   for (auto _ : st) {
 #pragma omp parallel for schedule(static)
     for (size_t c = 0; c < nchunks; ++c)
-      hex_forces(b, hm, a, c * 256, std::min(ne, (c + 1) * 256), state.hex_force.data());
+      kernel(b, hm, a, c * 256, std::min(ne, (c + 1) * 256), state.hex_force.data());
     benchmark::ClobberMemory();
   }
   st.counters["ns_per_element"] =
       benchmark::Counter(static_cast<double>(ne) * st.iterations(),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   st.counters["elements"] = static_cast<double>(ne);
+  if (law != Law::plastic) return;
   // The share of elements on the return-map branch in one more pass: 1 for the plastic case.
   const std::vector<double> ep = b.plastic_strain;
   hex_forces(b, hm, a, 0, ne, state.hex_force.data());
@@ -105,21 +127,28 @@ void run_kernel(benchmark::State& st, bool plastic, HourglassForm form) {
 }
 
 void BM_HexKernelElastic(benchmark::State& st) {
-  run_kernel(st, false, HourglassForm::stiffness);
+  run_kernel(st, Law::elastic, HourglassForm::stiffness);
 }
 void BM_HexKernelPlastic(benchmark::State& st) {
-  run_kernel(st, true, HourglassForm::stiffness);
+  run_kernel(st, Law::plastic, HourglassForm::stiffness);
 }
 // The viscous hourglass form (the default of a part without an HGID).
 void BM_HexKernelPlasticViscous(benchmark::State& st) {
-  run_kernel(st, true, HourglassForm::viscous);
+  run_kernel(st, Law::plastic, HourglassForm::viscous);
+}
+// The foam in compression (the block's velocity field stretches x and compresses y and z).
+void BM_HexKernelFoam(benchmark::State& st) {
+  run_kernel(st, Law::foam, HourglassForm::stiffness);
+}
+void BM_HexKernelFoamScalar(benchmark::State& st) {
+  run_kernel(st, Law::foam, HourglassForm::stiffness, foam_hex_forces_scalar);
 }
 
 void BM_HexCycle(benchmark::State& st) {
 #ifdef _OPENMP
   omp_set_num_threads(static_cast<int>(st.range(0)));
 #endif
-  static Model mp = block(true);
+  static Model mp = block(Law::plastic);
   Solver s(mp);
   for (auto _ : st) s.cycle();
   st.counters["ns_per_element"] =
@@ -148,6 +177,18 @@ BENCHMARK(BM_HexKernelPlastic)
     ->UseRealTime()
     ->ComputeStatistics("min", fastest);
 BENCHMARK(BM_HexKernelPlasticViscous)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_HexKernelFoam)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->ComputeStatistics("min", fastest);
+BENCHMARK(BM_HexKernelFoamScalar)
     ->Arg(1)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)

@@ -113,13 +113,8 @@ void symmetric_eigen3_from(const double a_in[3][3], double w[3], double v[3][3])
 namespace {
 using hex_shape::centre_jacobian;
 using hex_shape::invert3;
+using hex_shape::kGamma;
 using hex_shape::mat_mul3;
-
-// Hourglass base vectors (Flanagan & Belytschko 1981), LS-DYNA node order.
-constexpr double kGamma[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
-                                 {1, 1, -1, -1, -1, -1, 1, 1},
-                                 {1, -1, -1, 1, -1, 1, 1, -1},
-                                 {-1, 1, -1, 1, 1, -1, 1, -1}};
 }  // namespace
 
 void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double* z0) {
@@ -140,15 +135,14 @@ void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double*
     if (invert3(j0, ji) != 0.0)
       for (int i = 0; i < 3; ++i)
         for (int k = 0; k < 3; ++k) h[15 + 3 * i + k] = ji[i][k];
-    double bn0[3][8];
-    hex_centre_gradients(px, py, pz, bn0);
+    double bn0[3][8] = {};
+    hex_shape::centre_gradients(px, py, pz, bn0);
     h[kFoamLengthSlot] = foam_kernel::characteristic_length(bn0);
   }
 }
 
-HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
-                                size_t begin, size_t end, double* force) {
-  if (b.full_integration) return foam_full_hex_forces(b, hm, a, begin, end, force);
+HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
+                                       size_t begin, size_t end, double* force) {
   HexKernelStatus status;
   const Material& mat = *hm.mat;
   const FoamLaw law(mat, mat.foam_loading_curve >= 0 ? hm.foam_loading : nullptr,
@@ -168,7 +162,7 @@ HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKer
     en.gather(&b.conn[8 * e], a, dt);
     const double *xe = en.x, *ye = en.y, *ze = en.z, *vx = en.vx, *vy = en.vy, *vz = en.vz;
     double bn[3][8];
-    const double vn = hex_centre_gradients(xe, ye, ze, bn);
+    const double vn = hex_shape::centre_gradients(xe, ye, ze, bn);
     if (!(vn > 0)) {
       if (status.inverted < 0) status.inverted = static_cast<int64_t>(e);
       std::fill(fe, fe + 24, 0.0);

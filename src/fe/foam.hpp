@@ -88,9 +88,16 @@ void foam_full_prepare(HexBlock& b, const double* x0, const double* y0, const do
 
 // hex_forces for foam blocks: the one-point hexahedron of hex8.cpp (gradients, Flanagan-
 // Belytschko hourglass control, bulk viscosity, stable step, work) with the stress from the
-// total deformation; needs foam_prepare.
+// total deformation; needs foam_prepare. W elements at a time (fe/foam_batch.cpp); fully
+// integrated blocks go to foam_full_hex_forces.
 HexKernelStatus foam_hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
                                 size_t begin, size_t end, double* force);
+
+// The same kernel one element at a time (fe/foam.cpp), for one-point blocks: the readable form
+// of what foam_hex_forces computes lane by lane, and the reference its results must match to
+// the bit (tests/shell/test_foam_batch.cpp).
+HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const HexKernelArgs& a,
+                                       size_t begin, size_t end, double* force);
 
 // The same law at the 2x2x2 Gauss points (fe/foam_full.cpp): each point has its own deformation
 // gradient and history; the stable step and bulk viscosity are the one-point element's.

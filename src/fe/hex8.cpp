@@ -8,6 +8,7 @@
 #include "fe/foam.hpp"
 #include "fe/hex_shape.hpp"
 #include "fe/j2.hpp"
+#include "fe/lanes.hpp"
 
 namespace legsim {
 
@@ -34,27 +35,7 @@ void HexBlock::resize_state() {
 
 double hex_centre_gradients(const double xe[8], const double ye[8], const double ze[8],
                             double b[3][8]) {
-  // J_ij = d x_i / d xi_j at the centre = (1/8) sum_I x_Ii xi_Ij
-  double j[3][3] = {};
-  for (int n = 0; n < 8; ++n) {
-    const double p[3] = {xe[n], ye[n], ze[n]};
-    for (int i = 0; i < 3; ++i) {
-      j[i][0] += p[i] * kXi[n];
-      j[i][1] += p[i] * kEta[n];
-      j[i][2] += p[i] * kZeta[n];
-    }
-  }
-  for (auto& r : j)
-    for (double& v : r) v *= 0.125;
-  // Jinv = adj(J) / det, with Jinv_ji the derivative of natural coordinate j w.r.t. x_i.
-  double ji[3][3] = {};
-  const double det = hex_shape::invert3(j, ji);
-  if (!(det > 0)) return det * 8.0;
-  for (int n = 0; n < 8; ++n) {
-    const double nx = 0.125 * kXi[n], ny = 0.125 * kEta[n], nz = 0.125 * kZeta[n];
-    for (int i = 0; i < 3; ++i) b[i][n] = ji[0][i] * nx + ji[1][i] * ny + ji[2][i] * nz;
-  }
-  return 8.0 * det;
+  return hex_shape::centre_gradients(xe, ye, ze, b);
 }
 
 double hex_volume_exact(const double xe[8], const double ye[8], const double ze[8]) {
@@ -83,13 +64,9 @@ double hex_volume_exact(const double xe[8], const double ye[8], const double ze[
 
 namespace {
 
-// The kernel works on a batch of W elements at once, one element per lane of a GCC/Clang
-// vector type as wide as the widest vector unit the build may use, so every operation below is
-// one vector instruction. A batch is W consecutive elements of the block; the last, partial
-// batch of a call repeats its first element in the spare lanes and stores only its own. Lanes
-// never mix: an element's results depend on its own data alone, not on its batch or lane, so
-// they are the same whatever the thread count (and the batches are fixed by the element index
-// anyway: the solver's chunks of 256 start at multiples of W).
+// The kernel works on a batch of W elements at once, one per lane (fe/lanes.hpp). A batch is W
+// consecutive elements of the block; the last, partial batch of a call repeats its first element
+// in the spare lanes and stores only its own.
 //
 // The node-wise sums all go through one 8-point Walsh-Hadamard transform per nodal field. The
 // eight vectors 1, xi, eta, zeta, xi eta, eta zeta, zeta xi, xi eta zeta over the nodes are
@@ -100,59 +77,14 @@ namespace {
 // g_mI = Gamma_mI - h_m . b_I need never be formed: Sum_I v_I g_mI = Gamma_m . v - L h_m with
 // L = Jv J^-1, and the nodal force Sum_j P_ij b_jI + Sum_m Q_mi g_mI is the inverse transform of
 // (0, (P - Sum_m Q_m h_m^T) J^-T / 8, Q_m). That replaces every 8-node loop with 24 additions.
-// LEGSIM_HEX_VEC_BYTES (16, 32 or 64) forces another width, to measure it on a given machine.
-#if defined(LEGSIM_HEX_VEC_BYTES)
-constexpr int kVecBytes = LEGSIM_HEX_VEC_BYTES;
-#elif defined(__AVX512F__)
-constexpr int kVecBytes = 64;
-#elif defined(__AVX__)
-constexpr int kVecBytes = 32;
-#else
-constexpr int kVecBytes = 16;
-#endif
-typedef double dlanes __attribute__((vector_size(kVecBytes)));
-constexpr int W = kVecBytes / 8;
-
-inline dlanes splat(double a) {
-  return dlanes{} + a;
-}
-inline dlanes vmax(dlanes a, dlanes b) {
-  return a > b ? a : b;
-}
-inline dlanes vabs(dlanes a) {
-  return a < splat(0.0) ? -a : a;
-}
-// A lane loop: the compiler makes it one vector square root (checked in the assembly).
-inline dlanes vsqrt(dlanes a) {
-  for (int l = 0; l < W; ++l) a[l] = std::sqrt(a[l]);
-  return a;
-}
-// Cube root of x > 0 (0 where x <= 0), within 1e-15 for 1e-200 < x < 1e200: the libm call per
-// lane cost the viscous hourglass form a fifth of the kernel. The exponent divided by three
-// (with the bias of Kahan's cbrt, good to 5 bits) starts three Halley steps, each of which about
-// triples the number of correct bits.
-inline dlanes vcbrt(dlanes x) {
-  typedef long long ilanes __attribute__((vector_size(kVecBytes)));
-  ilanes bits;
-  std::memcpy(&bits, &x, sizeof bits);
-  const dlanes third = __builtin_convertvector(bits, dlanes) * (1.0 / 3.0);
-  const ilanes guess = __builtin_convertvector(third, ilanes) + (0x2A9F7893LL << 32);
-  dlanes y;
-  std::memcpy(&y, &guess, sizeof y);
-  for (int it = 0; it < 3; ++it) {
-    const dlanes y3 = y * y * y;
-    y = y * (y3 + 2.0 * x) / (2.0 * y3 + x);
-  }
-  return x > splat(0.0) ? y : splat(0.0);
-}
-// Lane l from p[idx[l]].
-template <size_t... L>
-inline dlanes gather_impl(const double* p, const size_t* idx, std::index_sequence<L...>) {
-  return dlanes{p[idx[L]]...};
-}
-inline dlanes gather(const double* p, const size_t* idx) {
-  return gather_impl(p, idx, std::make_index_sequence<W>{});
-}
+using lanes::dlanes;
+using lanes::gather;
+using lanes::splat;
+using lanes::vabs;
+using lanes::vcbrt;
+using lanes::vmax;
+using lanes::vsqrt;
+using lanes::W;
 
 struct KernelConsts {
   ElasticConstants ec;

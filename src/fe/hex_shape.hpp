@@ -4,12 +4,18 @@
 // the small 3x3 algebra the total-Lagrangian foam kernels need.
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 namespace legsim::hex_shape {
 
 inline constexpr double kXi[8] = {-1, 1, 1, -1, -1, 1, 1, -1};
 inline constexpr double kEta[8] = {-1, -1, 1, 1, -1, -1, 1, 1};
 inline constexpr double kZeta[8] = {-1, -1, -1, -1, 1, 1, 1, 1};
+// Hourglass base vectors (Flanagan & Belytschko 1981), LS-DYNA node order.
+inline constexpr double kGamma[4][8] = {{1, -1, 1, -1, 1, -1, 1, -1},
+                                        {1, 1, -1, -1, -1, -1, 1, 1},
+                                        {1, -1, -1, 1, -1, 1, 1, -1},
+                                        {-1, 1, -1, 1, 1, -1, 1, -1}};
 
 // dN_n / d(xi, eta, zeta) at a natural point: dn[j][n].
 using ShapeDerivatives = std::array<std::array<double, 8>, 3>;
@@ -54,11 +60,13 @@ inline void jacobian(const double px[8], const double py[8], const double pz[8],
 }
 
 // The same at the centre, with the constant derivatives folded in (the one-point kernels' form).
-inline void centre_jacobian(const double px[8], const double py[8], const double pz[8],
-                            double j[3][3]) {
-  const double* p[3] = {px, py, pz};
+// T is double, or a lane type of fe/lanes.hpp for the batch kernels: their lanes then do the
+// scalar operations exactly (this and invert3, mat_mul3 below).
+template <typename T>
+inline void centre_jacobian(const T px[8], const T py[8], const T pz[8], T j[3][3]) {
+  const T* p[3] = {px, py, pz};
   for (int i = 0; i < 3; ++i) {
-    double s0 = 0, s1 = 0, s2 = 0;
+    T s0{}, s1{}, s2{};
     for (int n = 0; n < 8; ++n) {
       s0 += p[i][n] * kXi[n];
       s1 += p[i][n] * kEta[n];
@@ -76,14 +84,17 @@ inline double det3(const double m[3][3]) {
          m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
 }
 
-// Inverse of a 3x3 matrix; returns its determinant (the inverse is left unset when it is 0).
-inline double invert3(const double m[3][3], double r[3][3]) {
-  const double c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
-  const double c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
-  const double c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
-  const double det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
-  if (det == 0.0) return det;
-  const double inv = 1.0 / det;
+// Inverse of a 3x3 matrix; returns its determinant (the inverse is left unset when it is 0, or
+// meaningless in the lanes where it is).
+template <typename T>
+inline T invert3(const T m[3][3], T r[3][3]) {
+  const T c00 = m[1][1] * m[2][2] - m[1][2] * m[2][1];
+  const T c01 = m[1][2] * m[2][0] - m[1][0] * m[2][2];
+  const T c02 = m[1][0] * m[2][1] - m[1][1] * m[2][0];
+  const T det = m[0][0] * c00 + m[0][1] * c01 + m[0][2] * c02;
+  if constexpr (std::is_floating_point_v<T>)
+    if (det == 0.0) return det;
+  const T inv = 1.0 / det;
   r[0][0] = c00 * inv;
   r[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) * inv;
   r[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) * inv;
@@ -96,9 +107,41 @@ inline double invert3(const double m[3][3], double r[3][3]) {
   return det;
 }
 
-inline void mat_mul3(const double a[3][3], const double b[3][3], double c[3][3]) {
+template <typename T>
+inline void mat_mul3(const T a[3][3], const T b[3][3], T c[3][3]) {
   for (int i = 0; i < 3; ++i)
     for (int k = 0; k < 3; ++k) c[i][k] = a[i][0] * b[0][k] + a[i][1] * b[1][k] + a[i][2] * b[2][k];
+}
+
+// Centre gradients b[i][n] = d N_n / d x_i of the one-point hexahedron; returns the volume
+// 8 det J (b = 0 where it is not positive). hex8.hpp's hex_centre_gradients.
+inline double centre_gradients(const double xe[8], const double ye[8], const double ze[8],
+                               double b[3][8]) {
+  // J_ij = d x_i / d xi_j at the centre = (1/8) sum_I x_Ii xi_Ij
+  double j[3][3] = {};
+  for (int n = 0; n < 8; ++n) {
+    const double p[3] = {xe[n], ye[n], ze[n]};
+    for (int i = 0; i < 3; ++i) {
+      j[i][0] += p[i] * kXi[n];
+      j[i][1] += p[i] * kEta[n];
+      j[i][2] += p[i] * kZeta[n];
+    }
+  }
+  for (auto& r : j)
+    for (double& v : r) v *= 0.125;
+  // Jinv = adj(J) / det, with Jinv_ji the derivative of natural coordinate j w.r.t. x_i.
+  double ji[3][3] = {};
+  const double det = invert3(j, ji);
+  if (!(det > 0)) {
+    for (int i = 0; i < 3; ++i)
+      for (int n = 0; n < 8; ++n) b[i][n] = 0.0;
+    return det * 8.0;
+  }
+  for (int n = 0; n < 8; ++n) {
+    const double nx = 0.125 * kXi[n], ny = 0.125 * kEta[n], nz = 0.125 * kZeta[n];
+    for (int i = 0; i < 3; ++i) b[i][n] = ji[0][i] * nx + ji[1][i] * ny + ji[2][i] * nz;
+  }
+  return 8.0 * det;
 }
 
 }  // namespace legsim::hex_shape
