@@ -119,7 +119,7 @@ struct PrescribedMotion {  // *BOUNDARY_PRESCRIBED_MOTION
   std::vector<int32_t> nodes;
   int component = 0;  // 0 x, 1 y, 2 z
   MotionKind kind = MotionKind::velocity;
-  int curve = -1;     // index into Model::curves
+  int curve = -1;  // index into Model::curves
   double scale = 1.0;
   double birth = 0.0, death = 1e30;
 };
@@ -160,16 +160,16 @@ struct RigidWall {
 
 struct Controls {
   double end_time = 0;
-  double timestep_scale = 0.9;   // TSSFAC
-  double initial_timestep = 0;   // 0: from the elements
-  double max_timestep = 0;       // 0: no limit
-  double mass_scaling_dt = 0;    // DT2MS target (shell/mass-scaling layer)
+  double timestep_scale = 0.9;      // TSSFAC
+  double initial_timestep = 0;      // 0: from the elements
+  double max_timestep = 0;          // 0: no limit
+  double mass_scaling_dt = 0;       // DT2MS target (shell/mass-scaling layer)
   double max_added_mass_ratio = 0;  // stop when added mass / physical mass exceeds this; 0: never
   double bulk_viscosity_q1 = 1.5, bulk_viscosity_q2 = 0.06;
   HourglassControl hourglass;
-  double mass_damping = 0;  // global mass-proportional damping coefficient, 1/s
+  double mass_damping = 0;      // global mass-proportional damping coefficient, 1/s
   int mass_damping_curve = -1;  // index into curves: a factor on mass_damping over time (-1: 1)
-  Vec3 gravity;             // body acceleration, m/s^2
+  Vec3 gravity;                 // body acceleration, m/s^2
   // Numerical failure detection.
   double energy_ratio_min = 0.5, energy_ratio_max = 1.5;
   double min_timestep_ratio = 1e-3;  // stop if dt < ratio * initial dt
@@ -197,6 +197,14 @@ struct Model;
 std::vector<std::string> region_names(const Model& m);
 int region_id(const std::vector<std::string>& names, const std::string& set_name);
 
+// What a model built on the generated anatomy was built from (legmodel/leg_model.cpp): the
+// occupant size sets the injury criteria's critical values (summary.json "model").
+struct ModelAnatomy {
+  std::string size;  // anthropometry preset: female05, male50 or male95; empty: not a leg model
+  std::string side;  // right or left
+  int level = 0;     // mesh refinement level
+};
+
 struct Model {
   std::string title;
   std::string source;      // input file
@@ -221,10 +229,11 @@ struct Model {
   std::vector<ContactDef> contacts;  // contact interfaces (contact/contact_def.hpp)
   DiscreteModel discrete;  // springs, ligaments, muscles, bushings, point masses (discrete layer)
   RigidModel rigid;        // rigid bodies and joints (rigid/rigid_defs.hpp)
-  SensorModel sensors;     // section forces, accelerometers, orientations, CFC filters (sensors layer)
+  SensorModel sensors;  // section forces, accelerometers, orientations, CFC filters (sensors layer)
   Controls controls;
   OutputRequests output;
   std::vector<std::string> warnings;  // e.g. unsupported keywords, listed once at start
+  ModelAnatomy anatomy;               // set by the leg model builder
 
   // Lookups by user id; -1 if absent.
   int node_index(int64_t id) const;

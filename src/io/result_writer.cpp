@@ -268,6 +268,8 @@ void ResultWriter::write_summary(const Model& m, const State& s, const std::stri
   j["legsim_version"] = LEGSIM_VERSION;
   j["input"] = opt_.input;
   j["title"] = m.title;
+  if (!m.anatomy.size.empty())
+    j["model"] = {{"size", m.anatomy.size}, {"side", m.anatomy.side}, {"level", m.anatomy.level}};
   j["status"] = status;
   j["end_time"] = s.time;
   j["cycles"] = s.cycle;

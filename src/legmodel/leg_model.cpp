@@ -538,6 +538,7 @@ LegHandles build_leg(Model& m, const LegOptions& opt) {
   h.level = opt.level;
   h.side = opt.side;
   const anatomy::AnatomyParams ap = anatomy::load_anatomy_params(opt.preset, opt.anatomy_overrides);
+  m.anatomy = {opt.preset, opt.side == anatomy::Side::left ? "left" : "right", opt.level};
   h.mesh = anatomy::generate_leg(ap, opt.side, opt.level);
   h.map = add_leg_mesh(h.mesh, m, ids::leg_parts);
   h.data = load_data("leg-model.yaml", opt.data_overrides);

@@ -220,6 +220,27 @@ TEST(Cli, RunWritesConsistentResultFolder) {
   EXPECT_TRUE(fs::exists(out / "energy.csv"));
 }
 
+// A built-in leg scenario records what its leg was built from, and the injury assessment takes
+// the critical values of that occupant: the UVa scenarios' female05 leg gets the 5th-percentile
+// female's tibia index values (Mertz; SAE J1727: F_c 22.9 kN, M_c 115 N m), not the male50
+// default (35.9 kN, 225 N m) that every run got before the size was written.
+TEST(Cli, BuiltinLegRunIsAssessedForItsOccupantSize) {
+  const fs::path out = temp_dir() / "uva5d";
+  const Result r = run(
+      "run uva-5d --level 0 --side left --end-time 2e-5 --no-fields --quiet --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream f(out / "summary.json");
+  const auto j = nlohmann::json::parse(f);
+  EXPECT_EQ(j["model"]["size"], "female05");
+  EXPECT_EQ(j["model"]["side"], "left");
+  EXPECT_EQ(j["model"]["level"], 0);
+  EXPECT_EQ(j["injury"]["occupant"], "female05");
+  EXPECT_DOUBLE_EQ(j["injury"]["global"]["tibia_index"]["F_c"].get<double>(), 22.9e3);
+  EXPECT_DOUBLE_EQ(j["injury"]["global"]["tibia_index"]["M_c"].get<double>(), 115.0);
+  for (const auto& note : j["injury"]["skipped"])
+    EXPECT_EQ(note.get<std::string>().find("occupant size not given"), std::string::npos);
+}
+
 // A run without fields into a folder that holds an earlier run's states leaves no stale index
 // behind: the post-processing (injury assessment, report) reads what this run wrote and warns of
 // nothing.
