@@ -96,7 +96,7 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
   auto history = [&](int slot) { return gather(hist + slot, hidx); };
   auto load = [&](const std::vector<double>& p) { return gather(p.data(), el); };
 
-  // Which lanes the scalar kernel would compute: alive, with a positive volume.
+  // Nodal positions at t(n), velocities at t(n-1/2), mid-step positions.
   dlanes x[3][8], v[3][8], xm[3][8];
   for (int n = 0; n < 8; ++n) {
     size_t q[W];
@@ -109,7 +109,7 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
       xm[i][n] = x[i][n] - 0.5 * dt * v[i][n];
     }
   }
-  // Centre gradients and volume at t(n) (hex_centre_gradients).
+  // Centre gradients and volume at t(n) (hex_shape::centre_gradients).
   dlanes jc[3][3], jci[3][3], bn[3][8];
   centre_jacobian(x[0], x[1], x[2], jc);
   const dlanes det = invert3(jc, jci);
@@ -118,6 +118,7 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
     const double nx = 0.125 * kXi[n], ny = 0.125 * kEta[n], nz = 0.125 * kZeta[n];
     for (int i = 0; i < 3; ++i) bn[i][n] = jci[0][i] * nx + jci[1][i] * ny + jci[2][i] * nz;
   }
+  // The lanes the scalar kernel computes: its own elements, alive, with a positive volume.
   bool ok[W];
   mlanes active{};
   for (int l = 0; l < W; ++l) {
