@@ -21,6 +21,8 @@ using contact::FrictionState;
 
 // Below this many slave nodes a parallel region costs more than it saves.
 constexpr size_t kParallelSlaves = 1024;
+// Slave nodes per task of the evaluation loop (see forces()).
+constexpr size_t kSlaveTask = 64;
 // Projection tolerance (barycentric units) past a segment's edges; see contact/geometry.hpp.
 constexpr double kEdgeTolerance = 1e-3;
 // Slack on the closing a node can make in one step, as a fraction of the segment size (round-off,
@@ -107,6 +109,10 @@ double bulk_modulus_of_part(const Model& m, int64_t part_id, const ContactDef& d
   return K;
 }
 
+bool alive(const Interface& in, double t) {
+  return t >= in.def->birth && t <= in.def->death;
+}
+
 Vec3 pos(const State& s, int32_t i) {
   return {s.x[i], s.y[i], s.z[i]};
 }
@@ -157,6 +163,13 @@ class ContactComponent final : public Component {
       in.margin = contact_defaults::search_margin_fraction *
                   std::max(in.surf[0].mean_size, in.surf[1].mean_size);
     }
+    for (size_t c = 0; c < ifaces_.size(); ++c)
+      for (size_t p = 0; p < ifaces_[c].passes.size(); ++p) {
+        const size_t ns = ifaces_[c].surf[ifaces_[c].passes[p].slave].nodes.size();
+        slaves_ += ns;
+        for (size_t j = 0; j < ns; j += kSlaveTask)
+          tasks_.push_back({c, p, j, std::min(ns, j + kSlaveTask)});
+      }
     // The nodes any interface touches, in increasing order: forces gather there in fixed order.
     std::set<int32_t> all;
     for (const auto& in : ifaces_)
@@ -190,14 +203,28 @@ class ContactComponent final : public Component {
       in.travel += vmax * s.dt_prev;
       in.resultant[0] = in.resultant[1] = Vec3{};
       in.active = 0;
-      const bool alive = s.time >= in.def->birth && s.time <= in.def->death;
-      if (!alive) {
+      if (!alive(in, s.time)) {
         for (auto& ps : in.passes) std::fill(ps.hit.begin(), ps.hit.end(), -1);
         continue;
       }
       // Relative motion is at most twice the largest speed: rebuild before it uses up the margin.
       if (in.rebuilds == 0 || 2.0 * in.travel > in.margin) rebuild(in, s);
-      for (auto& ps : in.passes) evaluate(in, ps, m, s);
+    }
+    // The slave nodes of all interfaces and passes in one loop of fixed-size tasks, dealt out
+    // dynamically: most nodes of a surface are far from contact and cost a candidate loop, the
+    // few in contact cost projections, and the many small cartilage interfaces would each be too
+    // small for a parallel loop of their own. Every node writes only its own slots.
+    const size_t nt = tasks_.size();
+#pragma omp parallel for schedule(static, 1) if (slaves_ > kParallelSlaves)
+    for (size_t t = 0; t < nt; ++t) {
+      const Task& k = tasks_[t];
+      Interface& in = ifaces_[k.iface];
+      if (!alive(in, s.time)) continue;
+      evaluate(in, in.passes[k.pass], m, s, k.begin, k.end);
+    }
+    for (auto& in : ifaces_) {
+      if (!alive(in, s.time)) continue;
+      for (auto& ps : in.passes) book(in, ps);
       gather(in);
       in.max_active = std::max(in.max_active, in.active);
       in.peak_force = std::max(in.peak_force, norm(in.resultant[0]));
@@ -222,7 +249,9 @@ class ContactComponent final : public Component {
     energy_ -= work;
   }
 
-  double stable_timestep(const Model&, const State&) const override { return dt_; }
+  double stable_timestep(const Model&, const State&) const override {
+    return dt_;
+  }
 
   // The energy stored and dissipated in contact up to t(n): booked here because the solver sets
   // the other energies of t(n) in this stage (forces() has already moved on to t(n+1)).
@@ -558,14 +587,13 @@ class ContactComponent final : public Component {
     return best;
   }
 
-  void evaluate(Interface& in, Pass& ps, const Model& m, State& s) {
+  // Slave nodes [begin, end) of a pass: their touch, force and the work terms of the cycle.
+  void evaluate(Interface& in, Pass& ps, const Model& m, State& s, size_t begin, size_t end) const {
     const Surface& ms = in.surf[ps.master];
     const Surface& ss = in.surf[ps.slave];
     const ContactDef& d = *in.def;
-    const size_t ns = ss.nodes.size();
     const double dt = s.dt_prev;
-#pragma omp parallel for schedule(static) if (ns > kParallelSlaves)
-    for (size_t j = 0; j < ns; ++j) {
+    for (size_t j = begin; j < end; ++j) {
       const int32_t i = ss.nodes[j];
       ps.hit[j] = -1;
       ps.friction_work[j] = ps.absorbed[j] = ps.sudden[j] = 0.0;
@@ -639,7 +667,12 @@ class ContactComponent final : public Component {
       ps.force[j] = nf.force * t.normal + ps.fric[j].force;
       ps.absorbed[j] = -dot(ps.force[j], vrel) * dt;
     }
-    for (size_t j = 0; j < ns; ++j) {
+    (void)m;
+  }
+
+  // The pass's work terms of the cycle, summed in node order.
+  static void book(Interface& in, const Pass& ps) {
+    for (size_t j = 0; j < ps.hit.size(); ++j) {
       in.friction_work += ps.friction_work[j];
       in.absorbed += ps.absorbed[j];
       if (ps.sudden[j] > 0) {
@@ -647,7 +680,6 @@ class ContactComponent final : public Component {
         in.sudden_depth = std::max(in.sudden_depth, ps.sudden[j]);
       }
     }
-    (void)m;
   }
 
   void gather(Interface& in) {
@@ -765,6 +797,11 @@ class ContactComponent final : public Component {
   std::vector<Interface> ifaces_;
   std::vector<int32_t> nodes_;    // every node of any interface, sorted
   std::vector<int32_t> compact_;  // node -> index in nodes_, -1 if none
+  struct Task {
+    size_t iface, pass, begin, end;  // slave nodes [begin, end) of a pass
+  };
+  std::vector<Task> tasks_;  // the evaluation loop's work items, interface by interface
+  size_t slaves_ = 0;        // slave nodes of all passes
   std::vector<double> fc_, fold_, xold_;
   double energy_ = 0, energy_booked_ = 0;
   double dt_ = 1e30;

@@ -17,6 +17,9 @@ namespace {
 constexpr size_t kChunk = 4096;  // fixed reduction chunk: sums do not depend on the thread count
 // Below these sizes a parallel region costs more than it saves.
 constexpr size_t kParallelNodes = 8192;
+// Solid elements per task of the element loop: large enough that dealing the tasks out costs
+// nothing, small enough that two threads finish within a task of each other.
+constexpr size_t kHexTask = 128;
 
 // Sum of term(i) over [0, n) in fixed chunks: the same bits for any thread count. Chunk sums go to
 // a stack buffer for small n (no allocation in the time loop) and a vector beyond.
@@ -60,8 +63,17 @@ Solver::Solver(const Model& model) : model_(model) {
   s.part_internal.assign(model.parts.size(), 0.0);
   s.part_hourglass.assign(model.parts.size(), 0.0);
   build_blocks();
+  // Solid element work in tasks of a fixed size over all blocks, dealt out dynamically: element
+  // costs differ (a crushed foam takes more eigen-sweeps, blocks differ in kind and size), and each
+  // task writes only its own elements' slots, so the bits do not depend on who computes what.
+  for (size_t bi = 0; bi < s.hex_blocks.size(); ++bi)
+    for (size_t e = 0; e < s.hex_blocks[bi].size(); e += kHexTask)
+      hex_tasks_.push_back({bi, e, std::min(s.hex_blocks[bi].size(), e + kHexTask)});
+  hex_task_inverted_.assign(hex_tasks_.size(), -1);
   compute_masses();
   components_ = make_components(model);
+  s.stage_seconds = {{"solid elements", 0.0}, {"nodal update", 0.0}, {"outputs", 0.0}};
+  for (const auto& c : components_) s.stage_seconds.emplace_back(c->name(), 0.0);
   for (auto& c : components_) c->initialize(model, s);
   rebase_foam_references();
   apply_initial_conditions();
@@ -321,30 +333,30 @@ HexKernelArgs hex_kernel_args(const Model& m, const State& s) {
 void Solver::element_forces() {
   State& s = state_;
   const HexKernelArgs args = hex_kernel_args(model_, s);
-  for (size_t bi = 0; bi < s.hex_blocks.size(); ++bi) {
-    HexBlock& b = s.hex_blocks[bi];
-    const size_t n = b.size();
-    const size_t nchunks = (n + 255) / 256;
-    int64_t inverted = -1;
-#pragma omp parallel for schedule(static) if (nchunks > 1)
-    for (size_t c = 0; c < nchunks; ++c) {
-      const auto st = hex_forces(b, hex_materials_[bi], args, c * 256, std::min(n, (c + 1) * 256),
-                                 s.hex_force.data());
-      if (st.inverted >= 0) {
-#pragma omp critical
-        if (inverted < 0 || st.inverted < inverted) inverted = st.inverted;
-      }
-    }
-    if (inverted >= 0) {
-      FailureInfo f;
-      f.what = "inverted_element";
-      f.element = b.elem_id[inverted];
-      f.part = model_.parts[b.part].id;
-      f.reason =
-          fmt::format("solid element {} of part {} inverted (negative volume) at t = {:.6e} s",
-                      f.element, f.part, s.time);
-      fail(f);
-    }
+  const size_t nt = hex_tasks_.size();
+#pragma omp parallel for schedule(static, 1) if (nt > 1)
+  for (size_t t = 0; t < nt; ++t) {
+    const HexTask& k = hex_tasks_[t];
+    hex_task_inverted_[t] = hex_forces(s.hex_blocks[k.block], hex_materials_[k.block], args,
+                                       k.begin, k.end, s.hex_force.data())
+                                .inverted;
+  }
+  // The first inverted element in block order, the lowest index of its block (tasks of a block
+  // are contiguous).
+  for (size_t t = 0; t < nt; ++t) {
+    if (hex_task_inverted_[t] < 0) continue;
+    const size_t bi = hex_tasks_[t].block;
+    int64_t inverted = hex_task_inverted_[t];
+    for (size_t u = t + 1; u < nt && hex_tasks_[u].block == bi; ++u)
+      if (hex_task_inverted_[u] >= 0) inverted = std::min(inverted, hex_task_inverted_[u]);
+    const HexBlock& b = s.hex_blocks[bi];
+    FailureInfo f;
+    f.what = "inverted_element";
+    f.element = b.elem_id[inverted];
+    f.part = model_.parts[b.part].id;
+    f.reason = fmt::format("solid element {} of part {} inverted (negative volume) at t = {:.6e} s",
+                           f.element, f.part, s.time);
+    fail(f);
   }
 }
 
@@ -374,8 +386,13 @@ void Solver::external_forces() {
 void Solver::compute_forces() {
   State& s = state_;
   element_forces();
+  lap(stage_solids);
   external_forces();
-  for (auto& c : components_) c->forces(model_, s);
+  lap(stage_nodal);
+  for (size_t k = 0; k < components_.size(); ++k) {
+    components_[k]->forces(model_, s);
+    lap(stage_components + k);
+  }
   // Assembly: gather each node's element forces in fixed order; a = (f_ext - f_int) / m.
   const size_t n = s.nodes();
   const auto& inc = s.hex_incidence;
@@ -420,6 +437,7 @@ void Solver::compute_forces() {
   }
   stable_timestep();
   forces_ready_ = true;
+  lap(stage_nodal);
 }
 
 void Solver::stable_timestep() {
@@ -537,7 +555,11 @@ void Solver::update_velocities() {
       s.wz[i] += dta * s.mz[i] / s.inertia[i];
     }
   }
-  for (auto& c : components_) c->constrain_velocities(model_, s, dta);
+  lap(stage_nodal);
+  for (size_t k = 0; k < components_.size(); ++k) {
+    components_[k]->constrain_velocities(model_, s, dta);
+    lap(stage_components + k);
+  }
   std::copy(s.vx.begin(), s.vx.end(), vpre_x_.begin());
   std::copy(s.vy.begin(), s.vy.end(), vpre_y_.begin());
   std::copy(s.vz.begin(), s.vz.end(), vpre_z_.begin());
@@ -680,13 +702,18 @@ void Solver::cycle() {
     s.y[i] += dt * s.vy[i];
     s.z[i] += dt * s.vz[i];
   }
-  for (auto& c : components_) c->update_positions(model_, s, dt);
+  lap(stage_nodal);
+  for (size_t k = 0; k < components_.size(); ++k) {
+    components_[k]->update_positions(model_, s, dt);
+    lap(stage_components + k);
+  }
   s.time += dt;
   s.dt_prev2 = s.dt_prev;
   s.dt_prev = dt;
   ++s.cycle;
   compute_forces();
   sum_element_work();
+  lap(stage_nodal);
 }
 
 void Solver::refresh_summary() {
@@ -712,6 +739,8 @@ void Solver::run(const RunOptions& opt, Observer& obs) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   if (!forces_ready_) compute_forces();
+  for (auto& st : s.stage_seconds) st.second = 0.0;
+  lap_last_ = std::chrono::steady_clock::now();
   obs.on_start(model_, s, channels_);
 
   const double dh = model_.output.history_interval, df = model_.output.field_interval,
@@ -730,6 +759,7 @@ void Solver::run(const RunOptions& opt, Observer& obs) {
   double last_progress = 0;
   const double eps = 1e-9 * dh;
   bool interrupted = false;
+  lap(stage_outputs);
   while (s.time < end - 1e-12 * end) {
     if (opt.stop_request && *opt.stop_request) {
       interrupted = true;
@@ -764,8 +794,10 @@ void Solver::run(const RunOptions& opt, Observer& obs) {
       obs.on_progress(model_, s, w);
       last_progress = w;
     }
+    lap(stage_outputs);
   }
   refresh_summary();
+  lap(stage_outputs);
   if (interrupted)
     obs.on_interrupted(model_, s, wall());
   else

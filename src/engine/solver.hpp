@@ -1,6 +1,7 @@
 #pragma once
 // The explicit solver: central differences with lumped mass. One call of cycle() is one time step;
 // its body reads as the stages of the step (see solver.cpp).
+#include <chrono>
 #include <csignal>
 #include <functional>
 #include <memory>
@@ -100,11 +101,24 @@ class Solver {
   void sum_element_work();
   void check_energy();
   [[noreturn]] void fail(FailureInfo f);
+  // Stage timing (State::stage_seconds): each call books the wall time since the last one to
+  // its stage, so the calls sit at the ends of the stages. Components follow the fixed stages.
+  enum Stage : size_t { stage_solids, stage_nodal, stage_outputs, stage_components };
+  void lap(size_t stage) {
+    const auto now = std::chrono::steady_clock::now();
+    state_.stage_seconds[stage].second += std::chrono::duration<double>(now - lap_last_).count();
+    lap_last_ = now;
+  }
 
   const Model& model_;
   State state_;
   std::vector<Channel> channels_;
   std::vector<HexMaterial> hex_materials_;
+  struct HexTask {
+    size_t block, begin, end;
+  };
+  std::vector<HexTask> hex_tasks_;                // the element loop's work items (solver.cpp)
+  std::vector<int64_t> hex_task_inverted_;        // per task: its first inverted element, -1 none
   std::vector<double> vpre_x_, vpre_y_, vpre_z_;  // scratch: velocities before constraints
   std::vector<double> vold_x_, vold_y_, vold_z_;  // scratch: velocities at t(n-1/2)
   std::vector<double> energy_scratch_;
@@ -112,6 +126,7 @@ class Solver {
   std::vector<std::unique_ptr<Component>> components_;
   bool forces_ready_ = false;
   double energy_peak_ = 0;  // largest energy scale of the run so far (check_energy)
+  std::chrono::steady_clock::time_point lap_last_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace legsim

@@ -100,6 +100,11 @@ struct State {
   std::vector<std::pair<std::string, double>>
       summary_items;  // kinetic energy held by components (bodies without nodes)
 
+  // Wall time of the run by stage (solid elements, each component, nodal update, outputs), in
+  // the solver's fixed order; the stages add up to the time spent in the run loop. Like LS-DYNA's
+  // timing summary: it tells which part of the model the cycles go to.
+  std::vector<std::pair<std::string, double>> stage_seconds;
+
   size_t nodes() const { return x.size(); }
 };
 

@@ -370,8 +370,15 @@ void ResultWriter::write_summary(const Model& m, const State& s, const std::stri
   nlohmann::json comp = nlohmann::json::object();
   for (const auto& [k, v] : s.summary_items) comp[k] = v;
   j["components"] = comp;
+  nlohmann::json stages = nlohmann::json::array();
+  double staged = 0;
+  for (const auto& st : s.stage_seconds) staged += st.second;
+  for (const auto& [name, sec] : s.stage_seconds)
+    stages.push_back(
+        {{"stage", name}, {"seconds", sec}, {"share", staged > 0 ? sec / staged : 0.0}});
   j["performance"] = {{"cycles_per_second", wall_s > 0 ? s.cycle / wall_s : 0.0},
-                      {"note", "wall time of the whole run, outputs included"}};
+                      {"note", "wall time of the whole run, outputs included"},
+                      {"stages", stages}};
   vtu::write_file_atomic((fs::path(opt_.out_dir) / "summary.json").string(), j.dump(2) + "\n");
 }
 
@@ -413,6 +420,19 @@ void ResultWriter::finish(const Model& m, const State& s, const char* status, do
   write_filtered();
   write_summary(m, s, status, wall_s);
   progress_line(s, wall_s, true);
+  stage_line(s);
+}
+
+void ResultWriter::stage_line(const State& s) const {
+  if (opt_.quiet) return;
+  double staged = 0;
+  for (const auto& st : s.stage_seconds) staged += st.second;
+  if (!(staged > 0)) return;
+  std::string line = "legsim: time by stage:";
+  for (const auto& [name, sec] : s.stage_seconds)
+    if (sec >= 0.005 * staged) line += fmt::format(" {} {:.0f} %,", name, 100 * sec / staged);
+  line.back() = '\n';
+  std::cerr << line;
 }
 
 void ResultWriter::on_failure(const Model& m, const State& s, const FailureInfo& f, double wall_s) {

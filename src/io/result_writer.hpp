@@ -45,6 +45,7 @@ class ResultWriter : public Observer {
   void write_summary(const Model&, const State&, const std::string& status, double wall_s);
   void finish(const Model&, const State&, const char* status, double wall_s);
   void progress_line(const State&, double wall_s, bool final);
+  void stage_line(const State&) const;
 
   WriterOptions opt_;
   std::ofstream channels_, energy_;

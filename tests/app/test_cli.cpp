@@ -241,6 +241,34 @@ TEST(Cli, BuiltinLegRunIsAssessedForItsOccupantSize) {
     EXPECT_EQ(note.get<std::string>().find("occupant size not given"), std::string::npos);
 }
 
+// summary.json gives the run loop's wall time by stage (as LS-DYNA's timing summary): the solid
+// elements, the nodal update, the outputs and each component in cycle order, the shares summing to
+// one and the seconds to no more than the run's wall time.
+TEST(Cli, SummaryGivesTheWallTimeByStage) {
+  const fs::path out = temp_dir() / "stages";
+  const Result r =
+      run("run uva-5d --level 0 --end-time 2e-5 --no-fields --quiet --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream f(out / "summary.json");
+  const auto j = nlohmann::json::parse(f);
+  const auto& st = j["performance"]["stages"];
+  std::vector<std::string> names;
+  double seconds = 0, share = 0;
+  for (const auto& e : st) {
+    names.push_back(e["stage"].get<std::string>());
+    EXPECT_GE(e["seconds"].get<double>(), 0.0);
+    seconds += e["seconds"].get<double>();
+    share += e["share"].get<double>();
+  }
+  const std::vector<std::string> want = {"solid elements", "nodal update", "outputs",
+                                         "shells",         "mass_scaling", "rigid",
+                                         "discrete",       "contact",      "sensors"};
+  EXPECT_EQ(names, want);
+  EXPECT_NEAR(share, 1.0, 1e-9);
+  EXPECT_GT(seconds, 0.0);
+  EXPECT_LE(seconds, j["wall_time_s"].get<double>());
+}
+
 // A run without fields into a folder that holds an earlier run's states leaves no stale index
 // behind: the post-processing (injury assessment, report) reads what this run wrote and warns of
 // nothing.
