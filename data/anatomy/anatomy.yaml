@@ -135,7 +135,7 @@ parameters:
   gap_talus_forefoot: [0.5, mm, none, "thesis, model-spec section 8"]
   gap_calcaneus_forefoot: [0.5, mm, none, "thesis, model-spec section 8"]
   gap_tarsal_metatarsal: [1.0, mm, none, "placeholder (rigid bodies joined by a revolute joint)"]
-  attachment_radius: [4, mm, none, "placeholder (spread of a ligament attachment over nodes)"]
+  attachment_radius: [4, mm, none, "placeholder (spread of a ligament or muscle attachment over the surface nodes around its point; the weighted mean of those nodes is the point at any mesh level)"]
 
 # Part properties: thesis Table C.4 (model-spec section 3). Thickness mm, density kg/m3,
 # target mass g (thesis Table C.4 masses).

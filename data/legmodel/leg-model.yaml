@@ -109,6 +109,9 @@ ligaments:
   # The thesis's 10 % (section 5.3) is off by default: on the generated anatomy the deltoid's
   # pretension, unbalanced by the mortise contacts, moves the talus 7.5 mm medially before the
   # rig loads the leg (measured on uva-5d, level 0). Set 0.10 to study it.
+  # Each ligament is one element between its two attachments, each end the weighted mean of the
+  # surface nodes around the attachment point (a patch end: discrete_defs.hpp), so its length and
+  # line of action are the same at every mesh level; k and the failure force are the ligament's.
   pretension: {value: 0.0, source: "legsim choice (thesis section 5.3: 0.10)"}
   toe_strain: {value: 0.03, source: "placeholder"}
   unloading_scale: {value: 0.5, source: "placeholder"}

@@ -109,7 +109,82 @@ struct Frame {
   double y_mm_inner;  // medial malleolus starts medial of this y
 };
 
+// An attachment's weights over the surface nodes around the target t. The patch: the nodes within
+// `radius` of t's closest surface point p, and the corners of p's triangle. The weights: the even
+// ones, u = 1/n, changed as little as possible (in the u-weighted norm) to move their mean to p in
+// the tangent plane: w_i = u (1 + b . d_i) with C b = p - c, c the even mean, d_i = x_i - c and C
+// the patch's second moment sum u d_i d_i^T, all in the plane. Where that leaves a weight under a
+// quarter of u (p near the patch's rim: the few nodes of a coarse mesh), the weights are p's
+// barycentric coordinates in its triangle instead.
+AttachmentWeights weigh_attachment(const Surface& s, const std::vector<int>& gid, const Vec3& t,
+                                   double radius, const std::string& name) {
+  TrianglePoint best{};
+  std::array<int, 3> tri{};
+  double dmin = std::numeric_limits<double>::infinity();
+  for (const auto& q : s.quads)
+    for (const std::array<int, 3>& c :
+         {std::array<int, 3>{q[0], q[1], q[2]}, std::array<int, 3>{q[0], q[2], q[3]}}) {
+      if (c[1] == c[2]) continue;  // a triangle's repeated corner
+      const TrianglePoint tp =
+          closest_point_on_triangle(t, s.nodes[c[0]], s.nodes[c[1]], s.nodes[c[2]]);
+      const double d = norm(tp.point - t);
+      if (d < dmin) dmin = d, best = tp, tri = c;
+    }
+  const Vec3 p = best.point;
+  std::vector<int> patch(tri.begin(), tri.end());
+  for (std::size_t i = 0; i < s.nodes.size(); ++i)
+    if (norm(s.nodes[i] - p) <= radius) patch.push_back(static_cast<int>(i));
+  std::sort(patch.begin(), patch.end(), [&](int a, int b) { return gid[a] < gid[b]; });
+  patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
+  const Vec3 nrm = cross(s.nodes[tri[1]] - s.nodes[tri[0]], s.nodes[tri[2]] - s.nodes[tri[0]]);
+  const Vec3 e1 = (s.nodes[tri[1]] - s.nodes[tri[0]]) / norm(s.nodes[tri[1]] - s.nodes[tri[0]]);
+  const Vec3 e2 = cross(nrm / norm(nrm), e1);
+  const double u = 1.0 / static_cast<double>(patch.size());
+  Vec3 c;
+  for (int i : patch) c += u * s.nodes[i];
+  double c00 = 0, c01 = 0, c11 = 0;
+  for (int i : patch) {
+    const Vec3 d = s.nodes[i] - c;
+    c00 += u * dot(d, e1) * dot(d, e1);
+    c01 += u * dot(d, e1) * dot(d, e2);
+    c11 += u * dot(d, e2) * dot(d, e2);
+  }
+  const double det = c00 * c11 - c01 * c01;
+  AttachmentWeights a{name, {}, {}};
+  bool spread = patch.size() >= 3 && det > 1e-9 * (c00 + c11) * (c00 + c11);
+  if (spread) {
+    const double r1 = dot(p - c, e1), r2 = dot(p - c, e2);
+    const double b1 = (c11 * r1 - c01 * r2) / det, b2 = (c00 * r2 - c01 * r1) / det;
+    for (int i : patch) {
+      const Vec3 d = s.nodes[i] - c;
+      const double w = u * (1.0 + b1 * dot(d, e1) + b2 * dot(d, e2));
+      if (!(w >= 0.25 * u)) spread = false;
+      a.nodes.push_back(gid[i]);
+      a.weights.push_back(w);
+    }
+  }
+  if (!spread) {
+    a.nodes.clear();
+    a.weights.clear();
+    for (int k = 0; k < 3; ++k)
+      if (best.bary[k] > 1e-9) {
+        a.nodes.push_back(gid[tri[k]]);
+        a.weights.push_back(best.bary[k]);
+      }
+  }
+  double sum = 0;
+  for (double w : a.weights) sum += w;
+  for (double& w : a.weights) w /= sum;
+  return a;
+}
+
 }  // namespace
+
+const AttachmentWeights* LegMesh::find_attachment_weights(const std::string& name) const {
+  for (const auto& a : attachment_weights)
+    if (a.name == name) return &a;
+  return nullptr;
+}
 
 int LegMesh::find_part(const std::string& name) const {
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -1139,6 +1214,8 @@ void Generator::sets() {
       if (i < 3 || d[i].first <= rad) ns.nodes.push_back(surf_gid.at(a.bone)[d[i].second]);
     std::sort(ns.nodes.begin(), ns.nodes.end());
     mesh_.node_sets.push_back(ns);
+    mesh_.attachment_weights.push_back(
+        weigh_attachment(s, surf_gid.at(a.bone), target, rad, a.name));
   }
   auto extreme = [&](const std::string& bone, auto score) {
     const Surface& s = surf.at(bone);

@@ -28,6 +28,12 @@ ManifoldCheck check_manifold(const Surface& s);
 double surface_area(const Surface& s);
 double enclosed_volume(const Surface& s);  // > 0 for outward normals
 Vec3 enclosed_centroid(const Surface& s);
+// The point of triangle abc closest to p, and its barycentric coordinates (weights of a, b, c).
+struct TrianglePoint {
+  Vec3 point;
+  std::array<double, 3> bary;
+};
+TrianglePoint closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 bool segment_crosses_triangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
                               const Vec3& c);

@@ -33,6 +33,15 @@ struct NodeSet {
   std::vector<int> nodes;  // 1-based ids
 };
 
+// A ligament's or muscle's attachment as weights over its bone's surface nodes: their weighted
+// mean lies on the surface at the attachment point (tangentially exact), at any mesh level. The
+// node set of the same name lists the nodes around the point without weights.
+struct AttachmentWeights {
+  std::string name;
+  std::vector<int> nodes;       // 1-based ids
+  std::vector<double> weights;  // > 0, summing to one
+};
+
 struct SegmentSet {
   std::string name;
   std::vector<std::array<int, 4>> faces;  // 1-based ids, outward
@@ -59,6 +68,7 @@ struct LegMesh {
   std::vector<NodeSet> node_sets;
   std::vector<SegmentSet> segment_sets;
   std::vector<RigidBody> rigid_bodies;
+  std::vector<AttachmentWeights> attachment_weights;
 
   int add_node(const Vec3& p) {
     x.push_back(p.x);
@@ -70,6 +80,7 @@ struct LegMesh {
   std::size_t num_nodes() const { return x.size(); }
   int find_part(const std::string& name) const;
   const NodeSet* find_node_set(const std::string& name) const;
+  const AttachmentWeights* find_attachment_weights(const std::string& name) const;
   const SegmentSet* find_segment_set(const std::string& name) const;
 };
 

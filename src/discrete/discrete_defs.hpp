@@ -28,11 +28,19 @@ struct ForceLaw {
 enum class DiscreteKind { spring, ligament, muscle, external_force, bushing };
 const char* to_string(DiscreteKind k);
 
-// One end of an element: a node, or a rigid body (reached through its reference node, which the
-// rigid-body component publishes in State::bodies).
+// One end of an element: a node, a rigid body (reached through its reference node, which the
+// rigid-body component publishes in State::bodies), or a patch of nodes. A patch end is the
+// weighted mean of its nodes' positions, and the force on it goes to the nodes by the same weights
+// (an interpolation constraint in translation, like LS-DYNA's *CONSTRAINED_INTERPOLATION or
+// Nastran's RBE3), so it does work only through the mean's motion. It attaches an element to an
+// area of a surface whatever the mesh: the end point and the element's length do not depend on
+// how many nodes the area holds or how they are numbered.
 struct DiscreteEnd {
   int32_t node = -1;
-  int64_t body = 0;  // rigid body id when node < 0
+  int64_t body = 0;             // rigid body id when node < 0 and patch is empty
+  std::vector<int32_t> patch;   // patch end: node indices
+  std::vector<double> weights;  // patch end: positive, summing to one
+  bool is_patch() const { return !patch.empty(); }
 };
 
 enum class PassiveMuscle { none, curve, soleus, gastrocnemius };

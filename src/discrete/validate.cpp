@@ -1,5 +1,7 @@
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "discrete/discrete_defs.hpp"
 #include "discrete/muscle.hpp"
 
@@ -75,10 +77,28 @@ void validate_discrete(DiscreteModel& d, const std::vector<Curve>& curves, size_
       throw InputError(e.where, fmt::format("{} element {}: {}", kind, e.id, what));
     };
     for (const DiscreteEnd* end : {&e.a, &e.b}) {
+      if (end->is_patch()) {
+        if (end->node >= 0 || end->body != 0) bad("an end is a node, a rigid body or a patch");
+        if (end->weights.size() != end->patch.size())
+          bad(fmt::format("a patch end has {} nodes but {} weights", end->patch.size(),
+                          end->weights.size()));
+        double sum = 0;
+        for (size_t i = 0; i < end->patch.size(); ++i) {
+          if (end->patch[i] < 0 || end->patch[i] >= static_cast<int32_t>(nodes))
+            bad("a node of a patch end is not defined");
+          if (!(end->weights[i] > 0))
+            bad(fmt::format("the weights of a patch end must be > 0 (got {})", end->weights[i]));
+          sum += end->weights[i];
+        }
+        if (std::abs(sum - 1.0) > 1e-9)
+          bad(fmt::format("the weights of a patch end must sum to 1 (got {})", sum));
+        continue;
+      }
       if (end->node >= static_cast<int32_t>(nodes)) bad("a node is not defined");
-      if (end->node < 0 && end->body == 0) bad("each end needs a node or a rigid body");
+      if (end->node < 0 && end->body == 0) bad("each end needs a node, a rigid body or a patch");
     }
     if (e.a.node >= 0 && e.a.node == e.b.node) bad("both ends are the same node");
+    if (e.a.is_patch() && e.a.patch == e.b.patch) bad("both ends are the same patch");
     if (e.damping < 0) bad(fmt::format("the damping must be >= 0 (got {})", e.damping));
     check_curve(e, e.damping_curve, curves, "damping");
     switch (e.kind) {

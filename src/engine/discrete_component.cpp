@@ -14,8 +14,15 @@ namespace {
 
 using discrete::hysteresis_step;
 
+// An end as the component sees it: one node (a body's reference node resolved), or a range of
+// the patch arrays.
+struct EndRef {
+  int32_t node = -1;
+  uint32_t begin = 0, end = 0;  // patch: [begin, end) of patch_nodes_ / patch_w_
+};
+
 struct ElemState {
-  int32_t a = -1, b = -1;            // node indices (body ends resolved)
+  EndRef a, b;
   double l0 = 0;                     // initial length
   double l_ref = 0;                  // free length (springs) or slack length (ligaments)
   double d = 0;                      // deflection (or strain) at the last force evaluation
@@ -75,7 +82,7 @@ class DiscreteComponent : public Component {
       ElemState& es = st_[k];
       es.a = resolve(e, e.a, s);
       es.b = resolve(e, e.b, s);
-      es.l0 = norm(pos(s, es.b) - pos(s, es.a));
+      es.l0 = norm(end_pos(es.b, s) - end_pos(es.a, s));
       es.length = es.l0;
       if (!(es.l0 > 0) && e.kind != DiscreteKind::bushing)
         throw InputError(e.where,
@@ -111,13 +118,13 @@ class DiscreteComponent : public Component {
     for (size_t k = 0; k < defs.size(); ++k) {
       const DiscreteElementDef& e = defs[k];
       ElemState& es = st_[k];
-      const Vec3 xa = pos(s, es.a), xb = pos(s, es.b);
+      const Vec3 xa = end_pos(es.a, s), xb = end_pos(es.b, s);
       const Vec3 dx = xb - xa;
       const double len = norm(dx);
       const Vec3 u = len > 0 ? dx / len : Vec3{1, 0, 0};
       // Relative velocity at t(n - 1/2): the damper lags half a step, as is usual in explicit
       // codes.
-      const Vec3 dv = vel(s, es.b) - vel(s, es.a);
+      const Vec3 dv = end_vel(es.b, s) - end_vel(es.a, s);
       const double rate = dot(dv, u);
       const double dt = es.primed ? s.dt_prev : 0.0;
       Vec3 fe, fd;  // elastic and damping force on end b (end a gets the opposite)
@@ -165,7 +172,7 @@ class DiscreteComponent : public Component {
         case DiscreteKind::bushing: {
           // Relative displacement of b from a since the start, in the bushing frame.
           const Mat3& r = e.frame;
-          const Vec3 dl = r * (dx - (pos0(m, es.b) - pos0(m, es.a)));
+          const Vec3 dl = r * (dx - (end_pos0(m, es.b) - end_pos0(m, es.a)));
           const Vec3 vl = r * dv;
           Vec3 fl, fdl;
           for (int c = 0; c < 3; ++c) {
@@ -201,12 +208,8 @@ class DiscreteComponent : public Component {
       es.fd_prev = fd;
       es.primed = true;
       const Vec3 f = fe + fd;
-      s.cx[es.b] += f.x;
-      s.cy[es.b] += f.y;
-      s.cz[es.b] += f.z;
-      s.cx[es.a] -= f.x;
-      s.cy[es.a] -= f.y;
-      s.cz[es.a] -= f.z;
+      add_force(es.b, f, s);
+      add_force(es.a, -1.0 * f, s);
     }
     s.internal_pending += w_int;
     damping_pending_ += w_damp;
@@ -230,36 +233,44 @@ class DiscreteComponent : public Component {
     if (defs.empty()) return 1e30;
     std::vector<double>& kk = node_k_;
     std::vector<double>& cc = node_c_;
-    for (const auto& es : st_) kk[es.a] = kk[es.b] = cc[es.a] = cc[es.b] = 0;
     auto mass_of = [&](int32_t i) {
       return (s.fixed[i] & (dof_x | dof_y | dof_z)) ? 0.0 : s.mass[i];
     };
+    for (const auto& es : st_)
+      for (const EndRef* r : {&es.a, &es.b})
+        for_each_node(*r, [&](int32_t i, double) { kk[i] = cc[i] = 0; });
+    // An element of stiffness k between end points that are weighted means (weights w, one for a
+    // single node) couples its nodes by k w_i w_j; row i of M^-1/2 K M^-1/2 sums to
+    // k w_i sum_j w_j / sqrt(m_i m_j). For two single nodes: k (1/m_a + 1/sqrt(m_a m_b)).
     for (size_t k = 0; k < defs.size(); ++k) {
       const ElemState& es = st_[k];
       if (es.failed) continue;
       double kel = 0, cel = 0;
       stiffness(m, defs[k], es, kel, cel);
-      const double ma = mass_of(es.a), mb = mass_of(es.b);
-      if (ma > 0) {
-        const double g = 1.0 / ma + (mb > 0 ? 1.0 / std::sqrt(ma * mb) : 0.0);
-        kk[es.a] += kel * g;
-        cc[es.a] += cel * g;
-      }
-      if (mb > 0) {
-        const double g = 1.0 / mb + (ma > 0 ? 1.0 / std::sqrt(ma * mb) : 0.0);
-        kk[es.b] += kel * g;
-        cc[es.b] += cel * g;
-      }
+      for (const EndRef* ri : {&es.a, &es.b})
+        for_each_node(*ri, [&](int32_t i, double wi) {
+          const double mi = mass_of(i);
+          if (!(mi > 0)) return;
+          double g = 0;
+          for (const EndRef* rj : {&es.a, &es.b})
+            for_each_node(*rj, [&](int32_t j, double wj) {
+              const double mj = mass_of(j);
+              if (mj > 0) g += wj / std::sqrt(mi * mj);
+            });
+          kk[i] += kel * wi * g;
+          cc[i] += cel * wi * g;
+        });
     }
     double dt = 1e30;
     for (const auto& es : st_)
-      for (int32_t i : {es.a, es.b}) {
-        if (!(kk[i] > 0) && !(cc[i] > 0)) continue;
-        const double w = std::sqrt(kk[i]);
-        const double xi_w = 0.5 * cc[i];  // xi * omega
-        // 2/w (sqrt(1 + xi^2) - xi) = 2 / (xi w + sqrt(w^2 + (xi w)^2)), finite for w -> 0.
-        dt = std::min(dt, 2.0 / (xi_w + std::sqrt(w * w + xi_w * xi_w)));
-      }
+      for (const EndRef* r : {&es.a, &es.b})
+        for_each_node(*r, [&](int32_t i, double) {
+          if (!(kk[i] > 0) && !(cc[i] > 0)) return;
+          const double w = std::sqrt(kk[i]);
+          const double xi_w = 0.5 * cc[i];  // xi * omega
+          // 2/w (sqrt(1 + xi^2) - xi) = 2 / (xi w + sqrt(w^2 + (xi w)^2)), finite for w -> 0.
+          dt = std::min(dt, 2.0 / (xi_w + std::sqrt(w * w + xi_w * xi_w)));
+        });
     return dt;
   }
 
@@ -302,8 +313,52 @@ class DiscreteComponent : public Component {
  private:
   static Vec3 pos0(const Model& m, int32_t i) { return {m.nodes.x[i], m.nodes.y[i], m.nodes.z[i]}; }
 
-  static int32_t resolve(const DiscreteElementDef& e, const DiscreteEnd& end, const State& s) {
-    if (end.node >= 0) return end.node;
+  // f(node, weight) for the nodes of an end (weight 1 for a single node).
+  template <class F>
+  void for_each_node(const EndRef& r, F&& f) const {
+    if (r.node >= 0) {
+      f(r.node, 1.0);
+      return;
+    }
+    for (uint32_t q = r.begin; q < r.end; ++q) f(patch_nodes_[q], patch_w_[q]);
+  }
+  template <class Get>
+  Vec3 end_mean(const EndRef& r, Get&& get) const {
+    if (r.node >= 0) return get(r.node);
+    Vec3 x{};
+    for (uint32_t q = r.begin; q < r.end; ++q) x += patch_w_[q] * get(patch_nodes_[q]);
+    return x;
+  }
+  Vec3 end_pos(const EndRef& r, const State& s) const {
+    return end_mean(r, [&](int32_t i) { return pos(s, i); });
+  }
+  Vec3 end_vel(const EndRef& r, const State& s) const {
+    return end_mean(r, [&](int32_t i) { return vel(s, i); });
+  }
+  Vec3 end_pos0(const Model& m, const EndRef& r) const {
+    return end_mean(r, [&](int32_t i) { return pos0(m, i); });
+  }
+  void add_force(const EndRef& r, const Vec3& f, State& s) const {
+    for_each_node(r, [&](int32_t i, double w) {
+      s.cx[i] += w * f.x;
+      s.cy[i] += w * f.y;
+      s.cz[i] += w * f.z;
+    });
+  }
+
+  EndRef resolve(const DiscreteElementDef& e, const DiscreteEnd& end, const State& s) {
+    EndRef r;
+    if (end.is_patch()) {
+      r.begin = static_cast<uint32_t>(patch_nodes_.size());
+      patch_nodes_.insert(patch_nodes_.end(), end.patch.begin(), end.patch.end());
+      patch_w_.insert(patch_w_.end(), end.weights.begin(), end.weights.end());
+      r.end = static_cast<uint32_t>(patch_nodes_.size());
+      return r;
+    }
+    if (end.node >= 0) {
+      r.node = end.node;
+      return r;
+    }
     for (const auto& b : s.bodies)
       if (b.id == end.body) {
         if (b.node < 0)
@@ -311,7 +366,8 @@ class DiscreteComponent : public Component {
               e.where,
               fmt::format("{} element {}: rigid body {} has no reference node to attach to",
                           to_string(e.kind), e.id, end.body));
-        return b.node;
+        r.node = b.node;
+        return r;
       }
     throw InputError(e.where, fmt::format("{} element {}: rigid body {} is not defined",
                                           to_string(e.kind), e.id, end.body));
@@ -432,6 +488,8 @@ class DiscreteComponent : public Component {
   }
 
   std::vector<ElemState> st_;
+  std::vector<int32_t> patch_nodes_;  // the patch ends' nodes, end after end
+  std::vector<double> patch_w_;       // and their weights
   mutable std::vector<double> node_k_, node_c_;
   double damping_pending_ = 0, external_pending_ = 0;
 };

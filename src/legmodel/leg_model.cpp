@@ -240,17 +240,15 @@ void define_forefoot(Model& m, LegHandles& h, anatomy::Side s) {
   }
 }
 
-// The end of a discrete element on a node of the leg; nodes of the forefoot bodies are carried
-// by them (their forces are gathered into the body by the rigid component).
-DiscreteEnd node_end(int32_t n) {
-  DiscreteEnd e;
-  e.node = n;
-  return e;
-}
-
-double distance(const Model& m, int32_t a, int32_t b) {
-  return norm(
-      Vec3{m.nodes.x[a] - m.nodes.x[b], m.nodes.y[a] - m.nodes.y[b], m.nodes.z[a] - m.nodes.z[b]});
+// Where a patch end sits in the input mesh (the nodes of the forefoot bodies included: they are
+// carried by the bodies, whose rigid component gathers their forces).
+Vec3 patch_point(const Model& m, const DiscreteEnd& e) {
+  Vec3 c;
+  for (size_t q = 0; q < e.patch.size(); ++q) {
+    const int32_t i = e.patch[q];
+    c += e.weights[q] * Vec3{m.nodes.x[i], m.nodes.y[i], m.nodes.z[i]};
+  }
+  return c;
 }
 
 void define_ligaments(Model& m, LegHandles& h) {
@@ -260,70 +258,63 @@ void define_ligaments(Model& m, LegHandles& h) {
                hyst = d.num("ligaments.hysteresis_slope_factor");
   const YAML::Node list = d.node("ligaments.list");
   int64_t id = next_discrete_id(m);
+  // One element per ligament, between patch ends over its two attachment areas: its line of
+  // action, length and slack length are those of the attachments' centroids at any mesh level.
+  // (Fibres paired node by node made the fibres' count, lengths and directions depend on the
+  // mesh's node numbering: the talonavicular fibres averaged 18.4 mm at level 0 and 13.6 mm at
+  // level 1 on uva-5d.)
   for (auto it = list.begin(); it != list.end(); ++it) {
     const std::string name = it->first.Scalar();
     const YAML::Node l = it->second;
-    const auto& sa = h.set(l["sets"][0].Scalar());
-    const auto& sb = h.set(l["sets"][1].Scalar());
-    const size_t n = std::min(sa.nodes.size(), sb.nodes.size());
-    const double k = l["k_N_per_mm"].as<double>() * 1e3 / n;  // spread over n parallel fibres
-    const double fail = l["failure_N"].as<double>() / n;
-    for (size_t i = 0; i < n; ++i) {
-      const int32_t a = h.map.node_index(sa.nodes[i]), b = h.map.node_index(sb.nodes[i]);
-      const bool pretensioned = l["pretension"] ? l["pretension"].as<bool>() : true;
-      const double slack = distance(m, a, b) / (pretensioned ? 1.0 + pre : 1.0);
-      const double dt = toe * slack;  // end of the toe region, m
-      // F = k d^2 / (2 dt) in the toe region, k (d - dt / 2) beyond (Blankevoort et al. 1991).
-      std::vector<double> x, f, fu;
-      for (int s = 0; s <= 8; ++s) {
-        const double dd = dt * s / 8.0;
-        x.push_back(dd);
-        f.push_back(k * dd * dd / (2 * dt));
-      }
-      for (double mult : {2.0, 5.0, 20.0}) {
-        x.push_back(mult * dt);
-        f.push_back(k * (mult * dt - dt / 2));
-      }
-      for (double v : f) fu.push_back(unload * v);
-      DiscreteElementDef e;
-      e.id = id++;
-      e.name = fmt::format("lig_{}_{}", name, i + 1);
-      e.kind = DiscreteKind::ligament;
-      e.a = node_end(a);
-      e.b = node_end(b);
-      // The thesis pretensioned the ankle ligaments; the plantar and talonavicular ones start
-      // taut but unstretched.
-      const bool ankle = l["pretension"] ? l["pretension"].as<bool>() : true;
-      if (ankle) {
-        e.pretension = Pretension::strain;
-        e.pretension_value = pre;
-      }
-      e.law.curve = add_curve(m, e.name + " loading", x, f);
-      e.law.unload_curve = add_curve(m, e.name + " unloading", x, fu);
-      e.law.hysteresis_slope = hyst * k;
-      e.failure_force = fail;
-      m.discrete.elements.push_back(e);
-    }
-  }
-  // Interosseous membrane: 3-DOF spring-dampers between the proximal fibula and tibia.
-  const auto& fa = h.set(d.node("interosseous_membrane.sets")[0].Scalar());
-  const auto& fb = h.set(d.node("interosseous_membrane.sets")[1].Scalar());
-  const size_t n = std::min(fa.nodes.size(), fb.nodes.size());
-  for (size_t i = 0; i < n; ++i) {
     DiscreteElementDef e;
     e.id = id++;
-    e.name = fmt::format("iom_{}", i + 1);
-    e.kind = DiscreteKind::bushing;
-    e.a = node_end(h.map.node_index(fa.nodes[i]));
-    e.b = node_end(h.map.node_index(fb.nodes[i]));
-    for (int c = 0; c < 3; ++c) {
-      e.axes[c].stiffness = d.num("interosseous_membrane.loading_stiffness") / n;
-      e.axes[c].unload_stiffness = d.num("interosseous_membrane.unloading_stiffness") / n;
-      e.axes[c].hysteresis_slope = d.num("interosseous_membrane.hysteresis_slope") / n;
-      e.axis_damping[c] = d.num("interosseous_membrane.damping") / n;
+    e.name = "lig_" + name;
+    e.kind = DiscreteKind::ligament;
+    e.a = h.patch(l["sets"][0].Scalar());
+    e.b = h.patch(l["sets"][1].Scalar());
+    const double k = l["k_N_per_mm"].as<double>() * 1e3;
+    // The thesis pretensioned the ankle ligaments; the plantar and talonavicular ones start
+    // taut but unstretched.
+    const bool pretensioned = l["pretension"] ? l["pretension"].as<bool>() : true;
+    const double slack =
+        norm(patch_point(m, e.b) - patch_point(m, e.a)) / (pretensioned ? 1.0 + pre : 1.0);
+    const double dt = toe * slack;  // end of the toe region, m
+    // F = k d^2 / (2 dt) in the toe region, k (d - dt / 2) beyond (Blankevoort et al. 1991).
+    std::vector<double> x, f, fu;
+    for (int s = 0; s <= 8; ++s) {
+      const double dd = dt * s / 8.0;
+      x.push_back(dd);
+      f.push_back(k * dd * dd / (2 * dt));
     }
+    for (double mult : {2.0, 5.0, 20.0}) {
+      x.push_back(mult * dt);
+      f.push_back(k * (mult * dt - dt / 2));
+    }
+    for (double v : f) fu.push_back(unload * v);
+    if (pretensioned) {
+      e.pretension = Pretension::strain;
+      e.pretension_value = pre;
+    }
+    e.law.curve = add_curve(m, e.name + " loading", x, f);
+    e.law.unload_curve = add_curve(m, e.name + " unloading", x, fu);
+    e.law.hysteresis_slope = hyst * k;
+    e.failure_force = l["failure_N"].as<double>();
     m.discrete.elements.push_back(e);
   }
+  // Interosseous membrane: a 3-DOF spring-damper from the proximal fibula to the proximal tibia.
+  DiscreteElementDef e;
+  e.id = id++;
+  e.name = "iom";
+  e.kind = DiscreteKind::bushing;
+  e.a = h.patch(d.node("interosseous_membrane.sets")[0].Scalar());
+  e.b = h.patch(d.node("interosseous_membrane.sets")[1].Scalar());
+  for (int c = 0; c < 3; ++c) {
+    e.axes[c].stiffness = d.num("interosseous_membrane.loading_stiffness");
+    e.axes[c].unload_stiffness = d.num("interosseous_membrane.unloading_stiffness");
+    e.axes[c].hysteresis_slope = d.num("interosseous_membrane.hysteresis_slope");
+    e.axis_damping[c] = d.num("interosseous_membrane.damping");
+  }
+  m.discrete.elements.push_back(e);
 }
 
 void define_muscles(Model& m, LegHandles& h) {
@@ -332,9 +323,6 @@ void define_muscles(Model& m, LegHandles& h) {
   const double tendon = d.num("muscles.achilles_stiffness");
   for (const char* mname : {"soleus", "gastrocnemius_lateral", "gastrocnemius_medial"}) {
     const std::string key = std::string("muscles.") + mname;
-    const auto& so = h.set(d.str(key + ".origin"));
-    const auto& si = h.set(d.str(key + ".insertion"));
-    const size_t n = std::min(so.nodes.size(), si.nodes.size());
     const double share = d.num(key + ".share");
     const double fmax =
         d.node("muscles.max_isometric_force_N")[std::string(mname) == "soleus" ? "soleus"
@@ -342,22 +330,21 @@ void define_muscles(Model& m, LegHandles& h) {
                                                     ? "gastrocnemius_medial"
                                                     : "gastrocnemius_lateral"]
             .as<double>();
-    for (size_t i = 0; i < n; ++i) {
-      DiscreteElementDef e;
-      e.id = id++;
-      e.name = fmt::format("{}_{}", mname, i + 1);
-      e.kind = DiscreteKind::muscle;
-      e.a = node_end(h.map.node_index(so.nodes[i]));
-      e.b = node_end(h.map.node_index(si.nodes[i]));
-      e.muscle.max_force = fmax / n;
-      e.muscle.passive =
-          std::string(mname) == "soleus" ? PassiveMuscle::soleus : PassiveMuscle::gastrocnemius;
-      e.muscle.passive_scale = share / n;
-      // The Achilles tendon in series, its stiffness shared by the three muscles' fibres.
-      e.muscle.tendon_stiffness = tendon / (3.0 * n);
-      m.discrete.elements.push_back(e);
-      h.achilles_elements.push_back(e.id);
-    }
+    // One element per muscle between its origin's and insertion's patches (as the ligaments).
+    DiscreteElementDef e;
+    e.id = id++;
+    e.name = mname;
+    e.kind = DiscreteKind::muscle;
+    e.a = h.patch(d.str(key + ".origin"));
+    e.b = h.patch(d.str(key + ".insertion"));
+    e.muscle.max_force = fmax;
+    e.muscle.passive =
+        std::string(mname) == "soleus" ? PassiveMuscle::soleus : PassiveMuscle::gastrocnemius;
+    e.muscle.passive_scale = share;
+    // The Achilles tendon in series, its stiffness shared by the three muscles.
+    e.muscle.tendon_stiffness = tendon / 3.0;
+    m.discrete.elements.push_back(e);
+    h.achilles_elements.push_back(e.id);
   }
 }
 
@@ -525,6 +512,19 @@ Vec3 LegHandles::centroid(const std::string& name) const {
   Vec3 c;
   for (int id : s.nodes) c += mesh.node(id);
   return c / static_cast<double>(s.nodes.size());
+}
+
+DiscreteEnd LegHandles::patch(const std::string& name) const {
+  DiscreteEnd e;
+  if (const anatomy::AttachmentWeights* a = mesh.find_attachment_weights(name)) {
+    for (int id : a->nodes) e.patch.push_back(map.node_index(id));
+    e.weights = a->weights;
+    return e;
+  }
+  const auto& s = set(name);
+  for (int id : s.nodes) e.patch.push_back(map.node_index(id));
+  e.weights.assign(e.patch.size(), 1.0 / static_cast<double>(e.patch.size()));
+  return e;
 }
 
 Vec3 LegHandles::body_cg(const std::string& body) const {

@@ -469,20 +469,15 @@ void build_uva(Model& m, LegHandles& leg, const UvaOptions& opt) {
 
   // Achilles pull for the tests with tension: a force along the soleus path, ramped with the clamp.
   if (f_achilles > 0) {
-    const auto& so = leg.set("muscle_soleus_origin");
-    const auto& si = leg.set("muscle_achilles_insertion");
-    const size_t n = std::min(so.nodes.size(), si.nodes.size());
-    for (size_t i = 0; i < n; ++i) {
-      DiscreteElementDef e;
-      e.id = next_discrete_id(m);
-      e.name = fmt::format("achilles_pull_{}", i + 1);
-      e.kind = DiscreteKind::external_force;
-      e.a.node = leg.map.node_index(so.nodes[i]);
-      e.b.node = leg.map.node_index(si.nodes[i]);
-      e.force_curve = ramp;
-      e.scale = f_achilles / n;
-      m.discrete.elements.push_back(e);
-    }
+    DiscreteElementDef e;
+    e.id = next_discrete_id(m);
+    e.name = "achilles_pull";
+    e.kind = DiscreteKind::external_force;
+    e.a = leg.patch("muscle_soleus_origin");
+    e.b = leg.patch("muscle_achilles_insertion");
+    e.force_curve = ramp;
+    e.scale = f_achilles;
+    m.discrete.elements.push_back(e);
   }
 
   // Contacts: skin on the foot foam and the femur on the knee foam, friction 0.7 (thesis).

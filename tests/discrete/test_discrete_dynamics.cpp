@@ -378,3 +378,75 @@ TEST(DiscreteDynamics, ExternalForceAlongTheElement) {
   EXPECT_NEAR(s.state().energy.external_work, s.state().energy.kinetic,
               1e-6 * s.state().energy.kinetic);
 }
+
+// A patch end (an interpolation constraint in translation, like LS-DYNA's
+// *CONSTRAINED_INTERPOLATION) is the weighted mean of its nodes: the element's length is measured
+// to that mean, and the force on the end goes to the nodes by the weights, so the nodal forces sum
+// to the element force and do work only through the mean's motion (the energy balance closes).
+TEST(DiscreteDynamics, PatchEndSharesTheForceByItsWeights) {
+  Model m = line_model({0.0, 0.1, 0.1, 0.1}, 1.0);
+  m.nodes.y[1] = -0.01;
+  m.nodes.y[2] = 0.01;
+  m.nodes.z[3] = 0.02;
+  m.index_nodes();
+  for (int32_t i : {1, 2, 3}) add_mass(m, i, 0.1);
+  const double k = 2e4, free = 0.05;
+  DiscreteElementDef e = element(DiscreteKind::spring, 0, -1);
+  e.b.patch = {1, 2, 3};
+  e.b.weights = {0.5, 0.3, 0.2};
+  e.law.stiffness = k;
+  e.free_length = free;
+  m.discrete.elements.push_back(e);
+  m.controls.end_time = 10.0;
+  // A small step (omega dt = 0.02 for the stiffest mode) keeps the central-difference energy
+  // error negligible.
+  m.controls.max_timestep = 0.02 / std::sqrt(k * 0.5 / 0.1);
+  m.finalize();
+  Solver s(m);
+  s.compute_forces();
+  const Vec3 mean{0.1, 0.5 * -0.01 + 0.3 * 0.01, 0.2 * 0.02};
+  const double len = norm(mean);
+  EXPECT_NEAR(channel(m, s, "discrete1_length"), len, 1e-15);
+  const double f = k * (len - free);
+  EXPECT_NEAR(channel(m, s, "discrete1_force"), f, 1e-9 * f);
+  const State& st = s.state();
+  for (int q = 0; q < 3; ++q) {
+    const int32_t i = e.b.patch[q];
+    const Vec3 fi{st.cx[i], st.cy[i], st.cz[i]};
+    const Vec3 want = -e.b.weights[q] * f * (mean / len);  // pulled towards the anchor
+    EXPECT_NEAR(norm(fi - want), 0.0, 1e-9 * f) << "patch node " << i;
+  }
+  // Released, the patch swings and stretches on the spring: kinetic plus stored energy stays the
+  // initial stored energy (the work of the nodal forces is the element's).
+  const double e0 = 0.5 * k * (len - free) * (len - free);
+  double xmax = 0;
+  for (int n = 0; n < 20000; ++n) {
+    s.cycle();
+    xmax = std::max(xmax, std::abs(s.state().x[1] - 0.1));
+  }
+  EXPECT_NEAR(s.state().energy.kinetic + s.state().energy.internal, e0, 2e-3 * e0);
+  EXPECT_GT(xmax, 0.01);  // it did move
+}
+
+// Patch weights that do not sum to one, or a node out of range, are input errors naming the
+// element.
+TEST(DiscreteDynamics, BadPatchEndIsAnError) {
+  for (int variant = 0; variant < 2; ++variant) {
+    Model m = line_model({0.0, 0.1, 0.1}, 1.0);
+    add_mass(m, 1, 0.1);
+    add_mass(m, 2, 0.1);
+    DiscreteElementDef e = element(DiscreteKind::spring, 0, -1, 7);
+    e.b.patch = {1, variant == 0 ? 2 : 9};
+    e.b.weights = {0.5, variant == 0 ? 0.4 : 0.5};
+    e.law.stiffness = 1e3;
+    m.discrete.elements.push_back(e);
+    try {
+      m.finalize();
+      ADD_FAILURE() << "accepted variant " << variant;
+    } catch (const InputError& err) {
+      const std::string what = err.what();
+      EXPECT_NE(what.find("element 7"), std::string::npos) << what;
+      EXPECT_NE(what.find(variant == 0 ? "sum to 1" : "not defined"), std::string::npos) << what;
+    }
+  }
+}

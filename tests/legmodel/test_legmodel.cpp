@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -39,6 +40,37 @@ TEST(LegModel, FootplatePulseHasThePeakAccelerationAndTravel) {
   EXPECT_NEAR(amax, a, 0.002 * a);
   EXPECT_NEAR(travel, d, 1e-6);
   EXPECT_EQ(c.eval(0.05), 0.0);  // nothing before the pulse
+}
+
+// A ligament's ends are patch ends at its attachments' anatomical points, so its length is the
+// same at every mesh level (within the facets' sag). Fibres paired node by node made it depend on
+// the mesh: the talonavicular fibres averaged 18.4 mm at level 0 and 13.6 mm at level 1.
+TEST(LegModel, LigamentLengthsDoNotDependOnTheMeshLevel) {
+  std::map<std::string, double> len[2];
+  for (int level = 0; level < 2; ++level) {
+    Model m;
+    legmodel::LegOptions o;
+    o.level = level;
+    legmodel::build_leg(m, o);
+    auto point = [&](const DiscreteEnd& e) {
+      Vec3 c;
+      for (size_t q = 0; q < e.patch.size(); ++q)
+        c += e.weights[q] *
+             Vec3{m.nodes.x[e.patch[q]], m.nodes.y[e.patch[q]], m.nodes.z[e.patch[q]]};
+      return c;
+    };
+    for (const auto& e : m.discrete.elements)
+      if (e.kind == DiscreteKind::ligament) {
+        ASSERT_TRUE(e.a.is_patch() && e.b.is_patch()) << e.name;
+        len[level][e.name] = norm(point(e.b) - point(e.a));
+      }
+  }
+  ASSERT_EQ(len[0].size(), 13u);
+  ASSERT_EQ(len[0].size(), len[1].size());
+  for (const auto& [name, l0] : len[0]) {
+    ASSERT_TRUE(len[1].count(name)) << name;
+    EXPECT_NEAR(len[1][name], l0, 0.5e-3) << name;
+  }
 }
 
 // Segment masses: the densities are tuned so that the model's mass (as the solver lumps it, shells
@@ -84,6 +116,33 @@ TEST(LegModel, EveryBuiltinScenarioBuilds) {
     EXPECT_GT(m.nodes.size(), 1000u);
     EXPECT_FALSE(m.contacts.empty());
   }
+}
+
+// The whole leg on its rig (solid blocks of several kinds, shells, bodies, ligaments on patch ends,
+// 17 contact interfaces) gives the same bits on 1 and 3 threads: every parallel loop writes its
+// own slots, and every sum runs in a fixed order whoever computed the terms.
+TEST(LegModel, OneAndThreeThreadsGiveTheSameBits) {
+  const auto list = legmodel::builtin_scenarios("", "", 0);
+  const auto it =
+      std::find_if(list.begin(), list.end(), [](const auto& b) { return b.name == "uva-5d"; });
+  ASSERT_NE(it, list.end());
+  const Model m = load_scenario_text(it->yaml, "builtin:uva-5d");
+  State st[2];
+  for (int k = 0; k < 2; ++k) {
+    omp_set_num_threads(k == 0 ? 1 : 3);
+    Solver s(m);
+    for (int n = 0; n < 60; ++n) s.cycle();
+    st[k] = s.state();
+  }
+  omp_set_num_threads(1);
+  const size_t n = st[0].x.size();
+  ASSERT_EQ(n, st[1].x.size());
+  EXPECT_EQ(std::memcmp(st[0].x.data(), st[1].x.data(), n * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(st[0].vz.data(), st[1].vz.data(), n * sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(st[0].cz.data(), st[1].cz.data(), n * sizeof(double)), 0);
+  EXPECT_EQ(st[0].energy.internal, st[1].energy.internal);
+  EXPECT_EQ(st[0].energy.contact, st[1].energy.contact);
+  EXPECT_GT(st[0].energy.internal, 0.0);
 }
 
 // The footplate pulse drives the plate towards the knee (along -z, the tibia's proximal
