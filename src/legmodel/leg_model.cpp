@@ -259,7 +259,7 @@ void define_ligaments(Model& m, LegHandles& h) {
   const YAML::Node list = d.node("ligaments.list");
   int64_t id = next_discrete_id(m);
   // One element per ligament, between patch ends over its two attachment areas: its line of
-  // action, length and slack length are those of the attachments' centroids at any mesh level.
+  // action, length and slack length are those of the attachment points at any mesh level.
   // (Fibres paired node by node made the fibres' count, lengths and directions depend on the
   // mesh's node numbering: the talonavicular fibres averaged 18.4 mm at level 0 and 13.6 mm at
   // level 1 on uva-5d.)
