@@ -4,7 +4,9 @@
 // discrete:
 //   masses:   - {nodes | node_set, mass}
 //   elements: - {type: spring|ligament|muscle|external_force|bushing, id, name, cfc,
-//                nodes: [a, b] (or body_a / body_b: rigid body ids), ...}
+//                nodes: [a, b] (or body_a / body_b: rigid body ids, or patch_a / patch_b:
+//                {nodes | node_set, weights}, an end at the weighted mean of the nodes, the
+//                weights even if not given and scaled to sum to one), ...}
 //     spring, ligament: stiffness | curve (force vs deflection), unloading_stiffness |
 //       unloading_curve, hysteresis_slope (0: jump), damping | damping_curve, free_length;
 //       ligament only: strain_curves, pretension_force | pretension_strain, failure_force,
@@ -57,6 +59,32 @@ ForceLaw read_law(const Map& m, const Model& model) {
   return l;
 }
 
+// A patch end (discrete_defs.hpp): the weighted mean of some nodes.
+DiscreteEnd read_patch(const Map& parent, const char* key, const Model& model) {
+  const Map p = parent.map(key);
+  p.allow({"nodes", "node_set", "weights"});
+  DiscreteEnd e;
+  e.patch = scenario_nodes(p, model, false);
+  const size_t n = e.patch.size();
+  if (n == 0) p.error("expected 'nodes' or 'node_set' with at least one node");
+  if (p.has("weights")) {
+    const YAML::Node w = p.node("weights");
+    if (!w.IsSequence() || w.size() != n)
+      p.error("weights", fmt::format("expected a list of {} weights, one per node", n));
+    for (const auto& x : w) {
+      const double v = yaml::as_number(p.file(), x, p.path() + ".weights");
+      if (!(v > 0)) p.error("weights", fmt::format("each weight must be > 0 (got {})", v));
+      e.weights.push_back(v);
+    }
+  } else {
+    e.weights.assign(n, 1.0);
+  }
+  double sum = 0;
+  for (double v : e.weights) sum += v;
+  for (double& v : e.weights) v /= sum;
+  return e;
+}
+
 void read_ends(const Map& m, const Model& model, DiscreteElementDef& e) {
   if (m.has("nodes")) {
     const auto ids = m.int_list("nodes");
@@ -73,8 +101,19 @@ void read_ends(const Map& m, const Model& model, DiscreteElementDef& e) {
     e.b.node = -1;
     e.b.body = m.integer("body_b");
   }
-  if ((e.a.node < 0 && e.a.body == 0) || (e.b.node < 0 && e.b.body == 0))
-    m.error("expected 'nodes: [a, b]' (or 'body_a' / 'body_b' for an end on a rigid body)");
+  if (m.has("patch_a")) {
+    e.a = read_patch(m, "patch_a", model);
+    e.a.node = -1;
+  }
+  if (m.has("patch_b")) {
+    e.b = read_patch(m, "patch_b", model);
+    e.b.node = -1;
+  }
+  auto missing = [](const DiscreteEnd& x) { return x.node < 0 && x.body == 0 && !x.is_patch(); };
+  if (missing(e.a) || missing(e.b))
+    m.error(
+        "expected 'nodes: [a, b]' (or 'body_a' / 'body_b' for an end on a rigid body, "
+        "'patch_a' / 'patch_b' for an end on a patch of nodes)");
 }
 
 void read_discrete(const Map& root, Model& model) {
@@ -94,8 +133,8 @@ void read_discrete(const Map& root, Model& model) {
     e.id = m.integer("id", static_cast<int64_t>(model.discrete.elements.size()) + 1);
     e.name = m.str("name", "");
     const int cfc = static_cast<int>(m.integer("cfc", 0));
-    static const std::initializer_list<const char*> common = {"type",   "id",     "name", "nodes",
-                                                              "body_a", "body_b", "cfc"};
+    static const std::initializer_list<const char*> common = {
+        "type", "id", "name", "nodes", "body_a", "body_b", "patch_a", "patch_b", "cfc"};
     auto allow = [&](std::initializer_list<const char*> extra) {
       std::vector<const char*> keys(common);
       keys.insert(keys.end(), extra);

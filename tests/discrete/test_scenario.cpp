@@ -1,6 +1,7 @@
 // The discrete and sensors scenario sections, read from YAML and run: examples/ligament.yaml.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -83,4 +84,48 @@ controls: {end_time: 0.001}
   EXPECT_NE(e.find("hysteresis slope"), std::string::npos) << e;
   EXPECT_NE(e.find("155300"), std::string::npos) << e;
   EXPECT_NE(e.find("bad.yaml:7"), std::string::npos) << e;
+}
+
+// A scenario gives a patch end as nodes or a node set with optional weights (scaled to sum to one):
+// the ligament's length is measured to the weighted mean, and a weight list of the wrong length is
+// an error naming the file and line.
+TEST(DiscreteScenario, PatchEndsFromNodesOrANodeSet) {
+  const std::string head = R"(version: 1
+model:
+  nodes: [[1, 0, 0, 0], [2, 0.1, -0.01, 0], [3, 0.1, 0.01, 0], [4, -0.05, 0, 0]]
+node_sets:
+  - {id: 7, nodes: [2, 3]}
+controls: {end_time: 0.001}
+)";
+  const Model m =
+      load_scenario_text(head +
+                             "discrete:\n  elements:\n"
+                             "    - {type: spring, stiffness: 10, patch_a: {nodes: [1, 4]},\n"
+                             "       patch_b: {node_set: 7, weights: [3, 1]}}\n",
+                         "patch.yaml");
+  ASSERT_EQ(m.discrete.elements.size(), 1u);
+  const auto& e = m.discrete.elements[0];
+  ASSERT_TRUE(e.a.is_patch() && e.b.is_patch());
+  EXPECT_EQ(e.a.weights, (std::vector<double>{0.5, 0.5}));
+  EXPECT_EQ(e.b.weights, (std::vector<double>{0.75, 0.25}));
+  Solver s(m);
+  s.compute_forces();
+  double len = -1;
+  for (const auto& c : s.channels())
+    if (c.name == "discrete1_length") len = c.value(m, s.state());
+  // Mean of a: (-0.025, 0, 0); of b: (0.1, -0.005, 0).
+  EXPECT_NEAR(len, std::hypot(0.125, 0.005), 1e-15);
+  try {
+    load_scenario_text(head +
+                           "discrete:\n  elements:\n"
+                           "    - {type: spring, stiffness: 10, nodes: [1, 4],\n"
+                           "       patch_b: {node_set: 7, weights: [1]}}\n",
+                       "patch.yaml");
+    ADD_FAILURE() << "a weight list of the wrong length was accepted";
+  } catch (const InputError& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("2 weights"), std::string::npos) << what;
+    EXPECT_EQ(err.where().file, "patch.yaml");
+    EXPECT_GE(err.where().line, 9);
+  }
 }
