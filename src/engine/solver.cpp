@@ -545,10 +545,14 @@ void Solver::update_velocities() {
   s.energy.rigidwall -= wall_work;
   // Rotational degrees of freedom: free update with the lumped rotary inertia.
   if (s.rotations) {
-    old_wx_ = s.wx;
-    old_wy_ = s.wy;
-    old_wz_ = s.wz;
+    old_wx_.resize(n);
+    old_wy_.resize(n);
+    old_wz_.resize(n);
+#pragma omp parallel for schedule(static) if (n > kParallelNodes)
     for (size_t i = 0; i < n; ++i) {
+      old_wx_[i] = s.wx[i];
+      old_wy_[i] = s.wy[i];
+      old_wz_[i] = s.wz[i];
       if (s.inertia[i] <= 0) continue;
       s.wx[i] += dta * s.mx[i] / s.inertia[i];
       s.wy[i] += dta * s.my[i] / s.inertia[i];
@@ -560,9 +564,12 @@ void Solver::update_velocities() {
     components_[k]->constrain_velocities(model_, s, dta);
     lap(stage_components + k);
   }
-  std::copy(s.vx.begin(), s.vx.end(), vpre_x_.begin());
-  std::copy(s.vy.begin(), s.vy.end(), vpre_y_.begin());
-  std::copy(s.vz.begin(), s.vz.end(), vpre_z_.begin());
+#pragma omp parallel for schedule(static) if (n > kParallelNodes)
+  for (size_t i = 0; i < n; ++i) {
+    vpre_x_[i] = s.vx[i];
+    vpre_y_[i] = s.vy[i];
+    vpre_z_[i] = s.vz[i];
+  }
   // Prescribed motion, then fixed degrees of freedom.
   const double t_half = s.time + 0.5 * s.dt, t_next = s.time + s.dt;
   for (const auto& pm : model_.prescribed) {
