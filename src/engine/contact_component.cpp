@@ -211,9 +211,9 @@ class ContactComponent final : public Component {
       if (in.rebuilds == 0 || 2.0 * in.travel > in.margin) rebuild(in, s);
     }
     // The slave nodes of all interfaces and passes in one loop of fixed-size tasks, dealt out
-    // dynamically: most nodes of a surface are far from contact and cost a candidate loop, the
-    // few in contact cost projections, and the many small cartilage interfaces would each be too
-    // small for a parallel loop of their own. Every node writes only its own slots.
+    // round-robin: most nodes of a surface are far from contact and cost a candidate loop, the few
+    // in contact cost projections, and the many small cartilage interfaces would each be too small
+    // for a parallel loop of their own. Every node writes only its own slots.
     const size_t nt = tasks_.size();
 #pragma omp parallel for schedule(static, 1) if (slaves_ > kParallelSlaves)
     for (size_t t = 0; t < nt; ++t) {

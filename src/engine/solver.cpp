@@ -63,7 +63,7 @@ Solver::Solver(const Model& model) : model_(model) {
   s.part_internal.assign(model.parts.size(), 0.0);
   s.part_hourglass.assign(model.parts.size(), 0.0);
   build_blocks();
-  // Solid element work in tasks of a fixed size over all blocks, dealt out dynamically: element
+  // Solid element work in tasks of a fixed size over all blocks, dealt out round-robin: element
   // costs differ (a crushed foam takes more eigen-sweeps, blocks differ in kind and size), and each
   // task writes only its own elements' slots, so the bits do not depend on who computes what.
   for (size_t bi = 0; bi < s.hex_blocks.size(); ++bi)
