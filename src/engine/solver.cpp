@@ -398,11 +398,16 @@ void Solver::compute_forces() {
   const auto& inc = s.hex_incidence;
   const double* f = s.hex_force.data();
   const size_t nchunks = (n + kChunk - 1) / kChunk;
+  constexpr size_t kAhead = 8;
   int bad = 0;
 #pragma omp parallel for schedule(static) if (nchunks > 1) reduction(| : bad)
   for (size_t ch = 0; ch < nchunks; ++ch) {
     const size_t end = std::min(n, (ch + 1) * kChunk);
     for (size_t i = ch * kChunk; i < end; ++i) {
+      // The slots are scattered over the force array: ask for those of a node ahead.
+      if (i + kAhead < n)
+        for (int64_t k = inc.start[i + kAhead]; k < inc.start[i + kAhead + 1]; ++k)
+          __builtin_prefetch(f + 3 * inc.slots[k]);
       double gx = 0, gy = 0, gz = 0;
       for (int64_t k = inc.start[i]; k < inc.start[i + 1]; ++k) {
         const int64_t slot = inc.slots[k];

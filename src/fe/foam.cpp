@@ -119,10 +119,11 @@ using hex_shape::mat_mul3;
 
 void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double* z0) {
   if (b.full_integration) return foam_full_prepare(b, x0, y0, z0);
-  b.history.assign(kFoamHistory * b.size(), 0.0);
-  for (size_t e = 0; e < b.size(); ++e) {
-    double* h = &b.history[kFoamHistory * e];
-    for (int i = 0; i < 3; ++i) h[6 + 3 * i + i] = 1.0;  // basis: the global axes
+  const size_t ne = b.size();
+  b.history.assign(kFoamHistory * ne, 0.0);
+  for (size_t e = 0; e < ne; ++e) {
+    auto h = [&](int slot) -> double& { return b.history[slot * ne + e]; };
+    for (int i = 0; i < 3; ++i) h(6 + 3 * i + i) = 1.0;  // basis: the global axes
     double px[8], py[8], pz[8], j0[3][3], ji[3][3] = {};
     for (int n = 0; n < 8; ++n) {
       const int32_t k = b.conn[8 * e + n];
@@ -134,10 +135,10 @@ void foam_prepare(HexBlock& b, const double* x0, const double* y0, const double*
     // A degenerate initial element keeps J0^-1 = 0: the mesh check rejects it before the run.
     if (invert3(j0, ji) != 0.0)
       for (int i = 0; i < 3; ++i)
-        for (int k = 0; k < 3; ++k) h[15 + 3 * i + k] = ji[i][k];
+        for (int k = 0; k < 3; ++k) h(15 + 3 * i + k) = ji[i][k];
     double bn0[3][8] = {};
     hex_shape::centre_gradients(px, py, pz, bn0);
-    h[kFoamLengthSlot] = foam_kernel::characteristic_length(bn0);
+    h(kFoamLengthSlot) = foam_kernel::characteristic_length(bn0);
   }
 }
 
@@ -150,6 +151,7 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
   const double rho0 = mat.density, eta = mat.foam_damping, dt = a.dt_prev;
   const bool stiff_hg = b.hourglass.form == HourglassForm::stiffness;
   const double qh = b.hourglass.coefficient;
+  const size_t ne = b.size();
   for (size_t e = begin; e < end; ++e) {
     double* fe = force + 24 * (b.offset + e);
     if (!b.alive[e]) {
@@ -169,10 +171,10 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
       b.dt_stable[e] = 0;
       continue;
     }
-    double* h = &b.history[kFoamHistory * e];
+    auto h = [&](int slot) -> double& { return b.history[slot * ne + e]; };
     double j0i[3][3];
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) j0i[i][k] = h[15 + 3 * i + k];
+      for (int k = 0; k < 3; ++k) j0i[i][k] = h(15 + 3 * i + k);
     double d[3][3];
     const double vm = foam_kernel::centre_rate_of_deformation(en, vn, d);
     // Deformation gradient F = J J0^-1 at the centre and the left Cauchy-Green tensor F F^T.
@@ -185,18 +187,18 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
         bl[i][k] = f[i][0] * f[k][0] + f[i][1] * f[k][1] + f[i][2] * f[k][2];
     double lam2[3], nv[3][3];
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) nv[i][k] = h[6 + 3 * i + k];
+      for (int k = 0; k < 3; ++k) nv[i][k] = h(6 + 3 * i + k);
     symmetric_eigen3_from(bl, lam2, nv);
     for (int i = 0; i < 3; ++i)
-      for (int k = 0; k < 3; ++k) h[6 + 3 * i + k] = nv[i][k];
+      for (int k = 0; k < 3; ++k) h(6 + 3 * i + k) = nv[i][k];
     const double J = vn / b.volume0[e];
     double sp[3], tangent = 0, hg_modulus = 0;
     for (int i = 0; i < 3; ++i) {
       const double lam = std::sqrt(std::max(lam2[i], 0.0));
       const double eps = 1.0 - lam;
-      const double pc = law.update(h[2 * i], h[2 * i + 1], eps, tangent);
+      const double pc = law.update(h(2 * i), h(2 * i + 1), eps, tangent);
       hg_modulus = std::max(hg_modulus, law.hourglass_modulus(eps));
-      h[2 * i + 1] = eps;
+      h(2 * i + 1) = eps;
       sp[i] = -pc * lam / J;  // Cauchy, tension positive
     }
     double s[6];
@@ -209,7 +211,7 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
     // Stable step and bulk viscosity (foam_kernel.hpp), with the current tangent.
     const double rho = rho0 / J;
     const double trd = d[0][0] + d[1][1] + d[2][2];
-    const auto sv = foam_kernel::step_and_viscosity(bn, h[kFoamLengthSlot], tangent, rho0, rho, trd,
+    const auto sv = foam_kernel::step_and_viscosity(bn, h(kFoamLengthSlot), tangent, rho0, rho, trd,
                                                     a.q1, a.q2, eta);
     const double q = sv.q, c = std::sqrt(tangent / rho0);
     b.dt_stable[e] = sv.dt_stable;
@@ -247,7 +249,7 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
           qd[m][2] += vz[n] * g[m][n];
         }
       }
-      double* st = &b.hg_force[12 * e];
+      auto st = [&](int c) -> double& { return b.hg_force[c * ne + e]; };
       double hg[4][3];
       if (stiff_hg) {
         double bb = 0;
@@ -257,30 +259,30 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
         const double k = qh * hg_modulus * vn * bb / 24.0;
         // The stored force is k times the hourglass displacement: where k falls, it falls with it
         // (the released energy is dissipated), or it would push back harder than it was loaded.
-        double& k_prev = h[kFoamHistory - 1];
+        double& k_prev = h(kFoamHistory - 1);
         if (k < k_prev)
-          for (int q = 0; q < 12; ++q) st[q] *= k / k_prev;
+          for (int q = 0; q < 12; ++q) st(q) *= k / k_prev;
         k_prev = k;
         double w = 0;
         for (int m = 0; m < 4; ++m)
           for (int i = 0; i < 3; ++i) {
             const double inc = k * dt * qd[m][i];
-            hg[m][i] = st[3 * m + i] + inc;
-            w += (st[3 * m + i] + 0.5 * inc) * qd[m][i] * dt;
-            st[3 * m + i] = hg[m][i];
+            hg[m][i] = st(3 * m + i) + inc;
+            w += (st(3 * m + i) + 0.5 * inc) * qd[m][i] * dt;
+            st(3 * m + i) = hg[m][i];
           }
         b.d_hourglass[e] = w;
       } else {
         double p_after = 0;
         for (int m = 0; m < 4; ++m)
-          for (int i = 0; i < 3; ++i) p_after += st[3 * m + i] * qd[m][i];
+          for (int i = 0; i < 3; ++i) p_after += st(3 * m + i) * qd[m][i];
         b.d_hourglass[e] = 0.25 * (a.dt_prev2 + dt) * (b.hg_power[e] + p_after);
         const double cv = 0.25 * qh * rho * c * std::cbrt(vn * vn);
         double p_before = 0;
         for (int m = 0; m < 4; ++m)
           for (int i = 0; i < 3; ++i) {
             hg[m][i] = cv * qd[m][i];
-            st[3 * m + i] = hg[m][i];
+            st(3 * m + i) = hg[m][i];
             p_before += hg[m][i] * qd[m][i];
           }
         b.hg_power[e] = p_before;

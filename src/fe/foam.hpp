@@ -72,7 +72,9 @@ struct FoamLaw {
 // direction), and the inverse of the initial centre Jacobian (F = J J0^-1 without recomputing the
 // initial gradients every cycle).
 // Then the initial characteristic length (the step's, foam_kernel.hpp), and last the stiffness
-// of the stiffness hourglass control in the last cycle.
+// of the stiffness hourglass control in the last cycle. Slot s of element e is at
+// history[s * size() + e]: slot by slot, as the block's other state, so that the batch kernel
+// loads and stores W elements' values with one vector access each.
 inline constexpr int kFoamHistory = 6 + 9 + 9 + 1 + 1;
 inline constexpr int kFoamLengthSlot = 24;
 

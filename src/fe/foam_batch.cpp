@@ -7,6 +7,7 @@
 // whose rotation the scalar kernel skips, keeps its values by selection.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "fe/foam.hpp"
@@ -73,6 +74,49 @@ void jacobi_sweeps(dlanes (&a)[3][3], dlanes (&v)[3][3], double tol2, mlanes act
   }
 }
 
+// FoamLaw::update and FoamLaw::hourglass_modulus of a law without curves on every lane, for
+// the three principal directions in order: the scalar law's operations, each std::max, min and
+// clamp written out as the comparison the standard library makes, so its bits. Gives the
+// Cauchy stress sp (tension positive) and updates the hysteresis state (sh, eps), the tangent
+// and the hourglass modulus.
+void linear_law(const FoamLaw& law, const dlanes (&ar)[3][3], dlanes J, dlanes (&sp)[3],
+                dlanes (&sh)[3], dlanes (&eps)[3], dlanes& tangent, dlanes& hg_modulus) {
+  const dlanes zero = splat(0.0);
+  const double E = law.tension_modulus, slope = law.slope, ec = law.ec;
+  const dlanes hg_tension = splat(E), hg_compression = splat(std::max(law.k_load, E));
+  for (int i = 0; i < 3; ++i) {
+    const dlanes a2 = ar[i][i];
+    const dlanes lam = vsqrt(a2 < zero ? zero : a2);
+    const dlanes e = 1.0 - lam;
+    const mlanes tension = e <= zero;
+    // Tension: linear to the cut-off.
+    const dlanes te = E * e;
+    const dlanes s_ten = te < -law.tension_cutoff ? splat(-law.tension_cutoff) : te;
+    const dlanes t_ten = tangent < E ? splat(E) : tangent;
+    // Compression: the hysteresis slope between the unloading and loading lines, and lock-up.
+    const dlanes hi = law.k_load * e;
+    const dlanes fu = law.k_unload > 0 ? law.k_unload * e : law.unload_scale * hi;
+    const dlanes lo = hi < fu ? hi : fu;
+    const dlanes v = sh[i] + slope * (e - eps[i]);
+    const dlanes s_cmp = v < lo ? lo : (hi < v ? hi : v);
+    const dlanes em = 0.999999 < e ? splat(0.999999) : e;
+    const dlanes r = (1 - ec) / (1 - em);
+    const mlanes locked = e > ec;
+    const dlanes lt = locked ? slope * r * r : zero;
+    const dlanes lock = locked ? slope * (1 - ec) * (r - 1) : zero;
+    dlanes t_cmp = tangent < slope ? splat(slope) : tangent;
+    t_cmp = t_cmp < E ? splat(E) : t_cmp;
+    t_cmp = t_cmp < lt ? lt : t_cmp;
+    const dlanes pc = tension ? s_ten : s_cmp + lock;
+    sh[i] = tension ? s_ten : s_cmp;
+    eps[i] = e;
+    tangent = tension ? t_ten : t_cmp;
+    const dlanes hgm = tension ? hg_tension : hg_compression;
+    hg_modulus = hg_modulus < hgm ? hgm : hg_modulus;
+    sp[i] = -pc * lam / J;
+  }
+}
+
 struct FoamConsts {
   FoamLaw law;
   double rho0, eta, dt;
@@ -87,14 +131,25 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
                 double* force, HexKernelStatus& status) {
   const double dt = k.dt;
   const dlanes zero = splat(0.0);
-  size_t el[W], hidx[W];
-  for (int l = 0; l < W; ++l) {
-    el[l] = e0 + (kFull || l < count ? l : 0);
-    hidx[l] = kFoamHistory * el[l];
-  }
-  const double* hist = b.history.data();
-  auto history = [&](int slot) { return gather(hist + slot, hidx); };
-  auto load = [&](const std::vector<double>& p) { return gather(p.data(), el); };
+  const size_t ne = b.size();
+  size_t el[W];
+  for (int l = 0; l < W; ++l) el[l] = e0 + (kFull || l < count ? l : 0);
+  // Per-element arrays are slot by slot (fe/hex8.hpp, fe/foam.hpp): a full batch's W values
+  // of a slot are contiguous. With some 50 such streams, more than the hardware prefetcher
+  // follows, each access also asks for the line of the batch four ahead (a third less time).
+  const size_t ahead = std::min(e0 + 4 * W, ne - 1);
+  auto load = [&](const double* p) {
+    dlanes r;
+    if constexpr (kFull) {
+      std::memcpy(&r, p + e0, sizeof r);
+      __builtin_prefetch(p + ahead, 1);
+    } else {
+      r = gather(p, el);
+    }
+    return r;
+  };
+  double* const hist = b.history.data();
+  auto history = [&](int slot) { return load(hist + slot * ne); };
 
   // Nodal positions at t(n), velocities at t(n-1/2), mid-step positions.
   dlanes x[3][8], v[3][8], xm[3][8];
@@ -161,26 +216,34 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
     for (int j = i + 1; j < 3; ++j) ar[i][j] = ar[j][i] = 0.5 * (ar[i][j] + ar[j][i]);
   jacobi_sweeps(ar, nv, 1e-16, active);
 
-  // The law per principal direction, lane by lane; the new basis and history are stored.
-  const dlanes J = vn / load(b.volume0);
-  dlanes sp[3] = {zero, zero, zero}, tangent = zero, hg_modulus = zero;
-  for (int l = 0; l < W; ++l) {
-    if (!ok[l]) continue;
-    double* h = &b.history[hidx[l]];
-    for (int i = 0; i < 3; ++i)
-      for (int c = 0; c < 3; ++c) h[6 + 3 * i + c] = nv[i][c][l];
-    double tg = 0, hm = 0;
-    for (int i = 0; i < 3; ++i) {
-      const double lam = std::sqrt(std::max(ar[i][i][l], 0.0));
-      const double eps = 1.0 - lam;
-      const double pc = k.law.update(h[2 * i], h[2 * i + 1], eps, tg);
-      hm = std::max(hm, k.law.hourglass_modulus(eps));
-      h[2 * i + 1] = eps;
-      sp[i][l] = -pc * lam / J[l];
-    }
-    tangent[l] = tg;
-    hg_modulus[l] = hm;
+  // The law per principal direction: the new stress sp, the hysteresis state (sh, eps) to
+  // store, the tangent for the step and the hourglass modulus.
+  const dlanes J = vn / load(b.volume0.data());
+  dlanes sp[3], sh[3], eps[3], tangent = zero, hg_modulus = zero;
+  for (int i = 0; i < 3; ++i) {
+    sh[i] = history(2 * i);
+    eps[i] = history(2 * i + 1);
   }
+  if (!k.law.loading && !k.law.unloading)
+    linear_law(k.law, ar, J, sp, sh, eps, tangent, hg_modulus);
+  else
+    for (int l = 0; l < W; ++l) {  // curve look-ups: lane by lane
+      double tg = 0, hm = 0;
+      for (int i = 0; i < 3; ++i) {
+        sp[i][l] = 0;
+        if (!ok[l]) continue;
+        const double lam = std::sqrt(std::max(ar[i][i][l], 0.0));
+        const double e = 1.0 - lam;
+        double s_hyst = sh[i][l];
+        const double pc = k.law.update(s_hyst, eps[i][l], e, tg);
+        hm = std::max(hm, k.law.hourglass_modulus(e));
+        sh[i][l] = s_hyst;
+        eps[i][l] = e;
+        sp[i][l] = -pc * lam / J[l];
+      }
+      tangent[l] = tg;
+      hg_modulus[l] = hm;
+    }
   dlanes s[6];
   const int ii[6] = {0, 1, 2, 0, 1, 2}, jj[6] = {0, 1, 2, 1, 2, 0};
   for (int c = 0; c < 6; ++c) {
@@ -226,9 +289,9 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
   {
     const dlanes dv[6] = {d[0][0], d[1][1], d[2][2], d[0][1], d[1][2], d[2][0]};
     dlanes work = zero;
-    for (int cc = 0; cc < 3; ++cc) work += 0.5 * (load(b.stress[cc]) + s[cc]) * dv[cc];
-    for (int cc = 3; cc < 6; ++cc) work += (load(b.stress[cc]) + s[cc]) * dv[cc];
-    work -= 0.5 * (load(b.bulk_q) + q) * trd;
+    for (int cc = 0; cc < 3; ++cc) work += 0.5 * (load(b.stress[cc].data()) + s[cc]) * dv[cc];
+    for (int cc = 3; cc < 6; ++cc) work += (load(b.stress[cc].data()) + s[cc]) * dv[cc];
+    work -= 0.5 * (load(b.bulk_q.data()) + q) * trd;
     d_internal = work * vm * dt;
   }
 
@@ -263,11 +326,7 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
       }
     }
     for (int m = 0; m < 4; ++m)
-      for (int i = 0; i < 3; ++i) {
-        size_t idx[W];
-        for (int l = 0; l < W; ++l) idx[l] = 12 * el[l] + 3 * m + i;
-        st[m][i] = gather(b.hg_force.data(), idx);
-      }
+      for (int i = 0; i < 3; ++i) st[m][i] = load(b.hg_force.data() + (3 * m + i) * ne);
     dlanes hg[4][3];
     if (k.stiff_hg) {
       dlanes bb = zero;
@@ -292,7 +351,7 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
       dlanes p_after = zero;
       for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i) p_after += st[m][i] * qd[m][i];
-      d_hourglass = 0.25 * (a.dt_prev2 + dt) * (load(b.hg_power) + p_after);
+      d_hourglass = 0.25 * (a.dt_prev2 + dt) * (load(b.hg_power.data()) + p_after);
       dlanes cb = zero;
       const dlanes v2 = vn * vn;
       for (int l = 0; l < W; ++l) cb[l] = std::cbrt(v2[l]);
@@ -314,8 +373,42 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
       }
   }
 
-  // Stores, lane by lane, in the scalar kernel's cases.
+  // Stores: the lanes the scalar kernel computes get its state, with one vector store per
+  // array where that is every lane; the dead and inverted ones its other cases.
   const int lanes_used = kFull ? W : count;
+  bool all_ok = kFull;
+  for (int l = 0; l < W; ++l) all_ok = all_ok && ok[l];
+  auto store = [&](double* p, dlanes v) {
+    if constexpr (kFull) __builtin_prefetch(p + ahead, 1);
+    if (all_ok)
+      std::memcpy(p + e0, &v, sizeof v);
+    else
+      for (int l = 0; l < lanes_used; ++l)
+        if (ok[l]) p[el[l]] = v[l];
+  };
+  for (int i = 0; i < 3; ++i) {
+    store(hist + 2 * i * ne, sh[i]);
+    store(hist + (2 * i + 1) * ne, eps[i]);
+    for (int c = 0; c < 3; ++c) store(hist + (6 + 3 * i + c) * ne, nv[i][c]);
+  }
+  store(b.dt_stable.data(), dt_stable);
+  store(b.d_internal.data(), d_internal);
+  store(b.bulk_q.data(), q);
+  store(b.volume.data(), vn);
+  for (int cc = 0; cc < 6; ++cc) store(b.stress[cc].data(), s[cc]);
+  if (k.qh > 0) {
+    for (int m = 0; m < 4; ++m)
+      for (int i = 0; i < 3; ++i) store(b.hg_force.data() + (3 * m + i) * ne, st[m][i]);
+    if (k.stiff_hg)
+      store(hist + (kFoamHistory - 1) * ne, k_new);
+    else
+      store(b.hg_power.data(), hg_power);
+  }
+  store(b.d_hourglass.data(), d_hourglass);
+  if constexpr (kFull) {
+    const double* next = force + 24 * (b.offset + std::min(e0 + 2 * W, ne - W));
+    for (int c = 0; c < 24 * W; c += 8) __builtin_prefetch(next + c, 1);
+  }
   for (int l = 0; l < lanes_used; ++l) {
     const size_t e = el[l];
     double* out = force + 24 * (b.offset + e);
@@ -331,23 +424,8 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
       b.dt_stable[e] = 0;
       continue;
     }
-    b.dt_stable[e] = dt_stable[l];
-    b.d_internal[e] = d_internal[l];
-    b.bulk_q[e] = q[l];
-    b.volume[e] = vn[l];
-    for (int cc = 0; cc < 6; ++cc) b.stress[cc][e] = s[cc][l];
     for (int n = 0; n < 8; ++n)
       for (int i = 0; i < 3; ++i) out[3 * n + i] = fe[i][n][l];
-    if (k.qh > 0) {
-      double* o = &b.hg_force[12 * e];
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i) o[3 * m + i] = st[m][i][l];
-      if (k.stiff_hg)
-        b.history[hidx[l] + kFoamHistory - 1] = k_new[l];
-      else
-        b.hg_power[e] = hg_power[l];
-    }
-    b.d_hourglass[e] = d_hourglass[l];
   }
 }
 

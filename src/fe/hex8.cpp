@@ -142,6 +142,7 @@ struct BlockView {
   const double* volume0;
   uint8_t* alive;
   double* force;  // the block's first force slot
+  size_t n;       // elements in the block: the stride of hg_force's slots
 };
 
 // Elements [e0, e0 + count), count <= W (count == W when kFull).
@@ -151,19 +152,26 @@ void hex_batch(const BlockView& b, const KernelConsts& k, const HexKernelArgs& a
   const double dt = a.dt_prev;
   size_t el[W];
   for (int l = 0; l < W; ++l) el[l] = e0 + (kFull || l < count ? l : 0);
+  // Each access also asks for the line of the batch four ahead: the block's state is some 25
+  // streams, more than the hardware prefetcher follows (as fe/foam_batch.cpp).
+  const size_t ahead = std::min(e0 + 4 * W, b.n - 1);
   auto load = [&](const double* p) {
     dlanes r;
-    if constexpr (kFull)
+    if constexpr (kFull) {
       std::memcpy(&r, p + e0, sizeof r);
-    else
+      __builtin_prefetch(p + ahead, 1);
+    } else {
       r = gather(p, el);
+    }
     return r;
   };
   auto store = [&](double* p, dlanes v) {
-    if constexpr (kFull)
+    if constexpr (kFull) {
       std::memcpy(p + e0, &v, sizeof v);
-    else
+      __builtin_prefetch(p + ahead, 1);
+    } else {
       for (int l = 0; l < count; ++l) p[e0 + l] = v[l];
+    }
   };
 
   // Nodal coordinates and velocities in Hadamard order, transformed.
@@ -339,14 +347,8 @@ void hex_batch(const BlockView& b, const KernelConsts& k, const HexKernelArgs& a
       }
     // The stored generalized forces, 12 per element.
     dlanes st[4][3];
-    {
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i) {
-          size_t idx[W];
-          for (int l = 0; l < W; ++l) idx[l] = 12 * el[l] + 3 * m + i;
-          st[m][i] = gather(b.hg_force, idx);
-        }
-    }
+    for (int m = 0; m < 4; ++m)
+      for (int i = 0; i < 3; ++i) st[m][i] = load(b.hg_force + (3 * m + i) * b.n);
     // Energy: the stiffness form stores the spring energy (trapezoidal, exact for a linear
     // spring and, with the kinetic energy m v(n-1/2).v(n+1/2) / 2, conserved as central
     // differences do). The viscous form's force(n) is booked one cycle late, when the velocity
@@ -377,11 +379,8 @@ void hex_batch(const BlockView& b, const KernelConsts& k, const HexKernelArgs& a
         }
       store(b.hg_power, p_before);
     }
-    for (int l = 0; l < count; ++l) {
-      double* o = b.hg_force + 12 * (e0 + l);
-      for (int m = 0; m < 4; ++m)
-        for (int i = 0; i < 3; ++i) o[3 * m + i] = hg[m][i][l];
-    }
+    for (int m = 0; m < 4; ++m)
+      for (int i = 0; i < 3; ++i) store(b.hg_force + (3 * m + i) * b.n, hg[m][i]);
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c)
         am[i][c] = hg[0][i] * xh[c][kMode[0]] + hg[1][i] * xh[c][kMode[1]] +
@@ -413,6 +412,10 @@ void hex_batch(const BlockView& b, const KernelConsts& k, const HexKernelArgs& a
   for (int i = 0; i < 3; ++i) hadamard_inverse(fh[i]);
 
   // Write the force slots; dead, eroding and inverted elements carry nothing.
+  if constexpr (kFull) {
+    const double* next = b.force + 24 * std::min(e0 + 2 * W, b.n - W);
+    for (int c = 0; c < 24 * W; c += 8) __builtin_prefetch(next + c, 1);
+  }
   for (int l = 0; l < count; ++l) {
     const size_t e = e0 + l;
     double* out = b.force + 24 * e;
@@ -480,7 +483,8 @@ HexKernelStatus hex_forces(HexBlock& b, const HexMaterial& hm, const HexKernelAr
                     b.d_hourglass.data(),
                     b.volume0.data(),
                     b.alive.data(),
-                    force + 24 * b.offset};
+                    force + 24 * b.offset,
+                    b.size()};
   size_t e = begin;
   for (; e + W <= end; e += W) hex_batch<true>(v, k, a, e, W, status);
   if (e < end) hex_batch<false>(v, k, a, e, static_cast<int>(end - e), status);

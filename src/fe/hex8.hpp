@@ -34,16 +34,18 @@ struct HexBlock {
   // State (structure of arrays).
   std::array<std::vector<double>, 6> stress;  // Cauchy stress xx yy zz xy yz zx, Pa
   std::vector<double> plastic_strain;         // effective plastic strain
-  std::vector<double> hg_force;               // 12 per element: generalized hourglass forces
-  std::vector<double> hg_power;               // their power with the velocity before them
-  std::vector<double> volume;                 // current, m^3
-  std::vector<double> volume0;                // initial (exact), m^3
-  std::vector<double> bulk_q;                 // bulk viscosity pressure, Pa
-  std::vector<double> dt_stable;              // element stable step (before the scale factor), s
-  std::vector<double> d_internal;             // internal work this cycle, J
-  std::vector<double> d_hourglass;            // hourglass work this cycle, J
+  // The 12 generalized hourglass forces (mode m, direction i) of element e at
+  // hg_force[(3 m + i) size() + e]: slot by slot, so a batch of W elements loads each at once.
+  std::vector<double> hg_force;
+  std::vector<double> hg_power;     // their power with the velocity before them
+  std::vector<double> volume;       // current, m^3
+  std::vector<double> volume0;      // initial (exact), m^3
+  std::vector<double> bulk_q;       // bulk viscosity pressure, Pa
+  std::vector<double> dt_stable;    // element stable step (before the scale factor), s
+  std::vector<double> d_internal;   // internal work this cycle, J
+  std::vector<double> d_hourglass;  // hourglass work this cycle, J
   std::vector<uint8_t> alive;
-  std::vector<double> history;                // 6 per element: material history (foams, fe/foam.hpp)
+  std::vector<double> history;  // material history (foams, fe/foam.hpp)
 
   size_t size() const { return elem_id.size(); }
   void resize_state();
@@ -52,7 +54,7 @@ struct HexBlock {
 struct HexMaterial {
   const Material* mat = nullptr;
   const Curve* hardening = nullptr;
-  const Curve* foam_loading = nullptr;    // foams (fe/foam.hpp)
+  const Curve* foam_loading = nullptr;  // foams (fe/foam.hpp)
   const Curve* foam_unloading = nullptr;
 };
 

@@ -213,7 +213,7 @@ TEST_P(Hex8Kernel, MatchesTheDirectFlanaganBelytschkoFormulas) {
     }
     for (int c = 0; c < 6; ++c) b.stress[c][e] = s_old[6 * e + c] = (e % 3 ? 3e8 : 1e7) * u(rng);
     b.plastic_strain[e] = ep_old[e] = 0.01 * (u(rng) + 1);
-    for (int c = 0; c < 12; ++c) b.hg_force[12 * e + c] = st_old[12 * e + c] = 50.0 * u(rng);
+    for (int c = 0; c < 12; ++c) b.hg_force[c * ne + e] = st_old[12 * e + c] = 50.0 * u(rng);
     b.hg_power[e] = hp_old[e] = 10.0 * u(rng);
     b.bulk_q[e] = q_old[e] = 1e5 * (u(rng) + 1);
   }
@@ -259,7 +259,7 @@ TEST_P(Hex8Kernel, MatchesTheDirectFlanaganBelytschkoFormulas) {
     EXPECT_NEAR(b.plastic_strain[e], r.ep, 1e-12);
     yielded += b.plastic_strain[e] > ep_old[e];
     for (int c = 0; c < 24; ++c) EXPECT_NEAR(force[24 * e + c], r.force[c], 1e-10 * fmax);
-    for (int c = 0; c < 12; ++c) EXPECT_NEAR(b.hg_force[12 * e + c], r.hg[c], 1e-10 * hmax);
+    for (int c = 0; c < 12; ++c) EXPECT_NEAR(b.hg_force[c * ne + e], r.hg[c], 1e-10 * hmax);
     EXPECT_NEAR(b.volume[e], r.volume, 1e-12 * r.volume);
     EXPECT_NEAR(b.dt_stable[e], r.dt_stable, 1e-12 * r.dt_stable);
     EXPECT_NEAR(b.bulk_q[e], r.bulk_q, 1e-10 * std::max(std::abs(r.bulk_q), 1.0));
