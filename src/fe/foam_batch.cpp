@@ -138,16 +138,7 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
   // of a slot are contiguous. With some 50 such streams, more than the hardware prefetcher
   // follows, each access also asks for the line of the batch four ahead (a third less time).
   const size_t ahead = std::min(e0 + 4 * W, ne - 1);
-  auto load = [&](const double* p) {
-    dlanes r;
-    if constexpr (kFull) {
-      std::memcpy(&r, p + e0, sizeof r);
-      __builtin_prefetch(p + ahead, 1);
-    } else {
-      r = gather(p, el);
-    }
-    return r;
-  };
+  auto load = [&](const double* p) { return lanes::load_batch<kFull>(p, e0, el, ahead); };
   double* const hist = b.history.data();
   auto history = [&](int slot) { return load(hist + slot * ne); };
 

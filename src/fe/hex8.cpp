@@ -155,16 +155,7 @@ void hex_batch(const BlockView& b, const KernelConsts& k, const HexKernelArgs& a
   // Each access also asks for the line of the batch four ahead: the block's state is some 25
   // streams, more than the hardware prefetcher follows (as fe/foam_batch.cpp).
   const size_t ahead = std::min(e0 + 4 * W, b.n - 1);
-  auto load = [&](const double* p) {
-    dlanes r;
-    if constexpr (kFull) {
-      std::memcpy(&r, p + e0, sizeof r);
-      __builtin_prefetch(p + ahead, 1);
-    } else {
-      r = gather(p, el);
-    }
-    return r;
-  };
+  auto load = [&](const double* p) { return lanes::load_batch<kFull>(p, e0, el, ahead); };
   auto store = [&](double* p, dlanes v) {
     if constexpr (kFull) {
       std::memcpy(p + e0, &v, sizeof v);

@@ -64,5 +64,19 @@ inline dlanes gather_impl(const double* p, const size_t* idx, std::index_sequenc
 inline dlanes gather(const double* p, const size_t* idx) {
   return gather_impl(p, idx, std::make_index_sequence<W>{});
 }
+// A batch's lanes of a per-element array: elements e0 .. e0 + W - 1 with one vector load where
+// the batch is full (kFull), also asking for the line of element `ahead` (a block's state is
+// more streams than the hardware prefetcher follows); the lanes' elements el[] otherwise.
+template <bool kFull>
+inline dlanes load_batch(const double* p, size_t e0, const size_t* el, size_t ahead) {
+  dlanes r;
+  if constexpr (kFull) {
+    std::memcpy(&r, p + e0, sizeof r);
+    __builtin_prefetch(p + ahead, 1);
+  } else {
+    r = gather(p, el);
+  }
+  return r;
+}
 
 }  // namespace legsim::lanes
