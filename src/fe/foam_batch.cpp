@@ -396,10 +396,8 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
       store(b.hg_power.data(), hg_power);
   }
   store(b.d_hourglass.data(), d_hourglass);
-  if constexpr (kFull) {
-    const double* next = force + 24 * (b.offset + std::min(e0 + 2 * W, ne - W));
-    for (int c = 0; c < 24 * W; c += 8) __builtin_prefetch(next + c, 1);
-  }
+  if constexpr (kFull)
+    lanes::prefetch_lines<1>(force + 24 * (b.offset + std::min(e0 + 2 * W, ne - W)), 24 * W);
   for (int l = 0; l < lanes_used; ++l) {
     const size_t e = el[l];
     double* out = force + 24 * (b.offset + e);

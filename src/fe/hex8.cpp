@@ -403,10 +403,8 @@ void hex_batch(const BlockView& b, const KernelConsts& k, const HexKernelArgs& a
   for (int i = 0; i < 3; ++i) hadamard_inverse(fh[i]);
 
   // Write the force slots; dead, eroding and inverted elements carry nothing.
-  if constexpr (kFull) {
-    const double* next = b.force + 24 * std::min(e0 + 2 * W, b.n - W);
-    for (int c = 0; c < 24 * W; c += 8) __builtin_prefetch(next + c, 1);
-  }
+  if constexpr (kFull)
+    lanes::prefetch_lines<1>(b.force + 24 * std::min(e0 + 2 * W, b.n - W), 24 * W);
   for (int l = 0; l < count; ++l) {
     const size_t e = e0 + l;
     double* out = b.force + 24 * e;

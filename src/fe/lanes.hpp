@@ -64,6 +64,14 @@ inline dlanes gather_impl(const double* p, const size_t* idx, std::index_sequenc
 inline dlanes gather(const double* p, const size_t* idx) {
   return gather_impl(p, idx, std::make_index_sequence<W>{});
 }
+// Asks for the cache lines of n doubles from p, for reading (kWrite 0) or writing (1): a batch's
+// records ahead, in streams the hardware prefetcher is slow to follow among the many a batch
+// touches.
+template <int kWrite = 0>
+inline void prefetch_lines(const double* p, size_t n) {
+  const char* c = reinterpret_cast<const char*>(p);
+  for (size_t o = 0; o < sizeof(double) * n; o += 64) __builtin_prefetch(c + o, kWrite);
+}
 // A batch's lanes of a per-element array: elements e0 .. e0 + W - 1 with one vector load where
 // the batch is full (kFull), also asking for the line of element `ahead` (a block's state is
 // more streams than the hardware prefetcher follows); the lanes' elements el[] otherwise.

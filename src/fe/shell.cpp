@@ -1,5 +1,7 @@
 #include "fe/shell.hpp"
 
+#include "fe/lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -591,12 +593,8 @@ void kernel(ShellBlock& b, const ShellMaterial& sm, const ShellKernelArgs& a, si
     // many a batch touches. (The force slots are written with streaming stores: no reads.)
     const size_t ahead = gr.e0 + kLanes;
     if (ahead + kLanes <= end) {
-      auto lines = [](const double* p, size_t n) {
-        const char* c = reinterpret_cast<const char*>(p);
-        for (size_t o = 0; o < sizeof(double) * n; o += 64) __builtin_prefetch(c + o);
-      };
-      lines(&b.stress_lanes[ns * ahead], kLanes * ns);
-      if (Plastic) lines(&b.plastic_strain_lanes[k.nip * ahead], kLanes * k.nip);
+      lanes::prefetch_lines(&b.stress_lanes[ns * ahead], kLanes * ns);
+      if (Plastic) lanes::prefetch_lines(&b.plastic_strain_lanes[k.nip * ahead], kLanes * k.nip);
     }
     shell_batch<NN, Plastic>(b, sm, k, a, gr, slots);
   }
