@@ -1,11 +1,13 @@
 #include "report/report_command.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "core/error.hpp"
 #include "report/report.hpp"
+#include "report/table.hpp"
 
 namespace legsim::report {
 
@@ -30,6 +32,44 @@ void add_report_command(CLI::App& app, int& exit_status) {
     try {
       write_report(args->dirs, out);
       std::cout << "wrote " << out << "\n";
+      exit_status = exit_code::ok;
+    } catch (const InputError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      exit_status = exit_code::bad_input;
+    }
+  });
+}
+
+void add_table_command(CLI::App& app, int& exit_status) {
+  auto* cmd = app.add_subcommand(
+      "table", "Print the validation figures of result folders, a row each (Markdown or CSV)");
+  struct Args {
+    std::vector<std::string> dirs;
+    std::string channel = "tibia_Fz";
+    std::string out;
+    bool csv = false;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("DIR", args->dirs, "Result folder(s) written by legsim run")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--channel", args->channel,
+                  "Force channel whose peak is given and whose fall ends the loading phase")
+      ->capture_default_str();
+  cmd->add_flag("--csv", args->csv, "CSV in SI units instead of a Markdown table");
+  cmd->add_option("--out,-o", args->out, "Write to this file instead of standard output");
+  cmd->callback([args, &exit_status]() {
+    try {
+      std::vector<RunFigures> runs;
+      for (const auto& d : args->dirs) runs.push_back(run_figures(d, args->channel));
+      const std::string text = args->csv ? figures_csv(runs) : figures_markdown(runs);
+      if (args->out.empty()) {
+        std::cout << text;
+      } else {
+        std::ofstream f(args->out);
+        if (!(f << text))
+          throw InputError(SourceLocation{args->out, 0, 0}, "cannot write the table file");
+      }
       exit_status = exit_code::ok;
     } catch (const InputError& e) {
       std::cerr << "error: " << e.what() << "\n";
