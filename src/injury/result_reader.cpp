@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -162,17 +165,19 @@ ChannelTable read_channel_csv(const std::string& path) {
                                                             " values, found " +
                                                             std::to_string(fields.size()));
     for (size_t i = 0; i < columns; ++i) {
-      double v = 0;
-      try {
-        size_t used = 0;
-        v = std::stod(fields[i], &used);
-        while (used < fields[i].size() && fields[i][used] == ' ') ++used;
-        if (used != fields[i].size()) throw std::invalid_argument("trailing");
-      } catch (const std::exception&) {
+      // strtod, not stod: a channel that decays to zero passes through subnormal values (the
+      // filter writes them, e.g. -2.1e-308), which strtod returns with ERANGE and stod rejects.
+      // Overflow stays an error.
+      const char* begin = fields[i].c_str();
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(begin, &end);
+      bool ok = end != begin && !(errno == ERANGE && std::abs(v) == HUGE_VAL);
+      while (ok && *end == ' ') ++end;
+      if (!ok || *end != '\0')
         throw InputError(SourceLocation{path, lineno, static_cast<int>(i) + 1},
                          "expected a number in column " + std::to_string(i + 1) + ", found \"" +
                              fields[i] + "\"");
-      }
       if (i == 0) {
         if (!t.time.empty() && !(v > t.time.back()))
           throw InputError(SourceLocation{path, lineno, 1}, "expected time to increase");

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/error.hpp"
 #include "injury/result_reader.hpp"
@@ -52,6 +53,20 @@ TEST(ResultReaders, ChannelCsvParsesQuotedHeaderWithUnits) {
   EXPECT_EQ(t.channels[0].unit, "N");
   EXPECT_EQ(t.find("ankle_dorsiflexion")->values[1], 4.0);
   EXPECT_EQ(t.time[1], 0.001);
+}
+
+// A filtered channel decaying to zero passes through subnormal doubles; the solver writes them
+// (uva-5d at level 1 wrote -2.107087132e-308), and std::stod would reject them as out of range.
+TEST(ResultReaders, ChannelCsvReadsSubnormalValuesAndRejectsOverflow) {
+  const std::string dir = fixture::temp_dir("csv_subnormal");
+  std::ofstream(dir + "/c.csv")
+      << "\"time [s]\",\"a [N] CFC600\"\n0,-2.107087132e-308\n0.001,4.9e-324 \n";
+  const auto t = read_channel_csv(dir + "/c.csv");
+  ASSERT_EQ(t.channels[0].values.size(), 2u);
+  EXPECT_EQ(t.channels[0].values[0], -2.107087132e-308);
+  EXPECT_EQ(t.channels[0].values[1], std::numeric_limits<double>::denorm_min());
+  std::ofstream(dir + "/big.csv") << "\"time [s]\",\"a [N]\"\n0,1e999\n";
+  EXPECT_THROW(read_channel_csv(dir + "/big.csv"), legsim::InputError);
 }
 
 TEST(ResultReaders, ChannelCsvBadNumberNamesFileLineAndExpectation) {
