@@ -10,6 +10,7 @@
 #include "injury/assess.hpp"
 #include "injury/result_reader.hpp"
 #include "report/report_data.hpp"
+#include "report/table.hpp"
 
 namespace legsim::report {
 
@@ -97,8 +98,7 @@ struct Run {
 Run load_run(const std::string& dir) {
   Run r;
   r.dir = dir;
-  r.name = fs::path(dir).filename().string();
-  if (r.name.empty()) r.name = fs::path(dir).parent_path().filename().string();
+  r.name = run_name(dir);
   r.summary = injury::read_json_file((fs::path(dir) / "summary.json").string());
   if (r.summary.contains("injury") && r.summary["injury"].is_object()) {
     r.injury = r.summary["injury"];

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "injury/assess.hpp"
 #include "injury/result_reader.hpp"
@@ -68,9 +69,12 @@ std::string angles(const std::array<double, 3>& a) {
   return fmt::format("{} / {} / {}", fixed(a[0], 2), fixed(a[1], 2), fixed(a[2], 2));
 }
 
-// Ligament and muscle names as the discrete component reports them: "discrete.lig_LP.failure_time".
+// Summary components of failed discrete elements: "discrete.lig_LP.failure_time".
+constexpr std::string_view kFailureSuffix = ".failure_time";
+
+// Ligament and muscle names as the discrete component reports them.
 std::string element_name(const std::string& key) {
-  std::string n = key.substr(0, key.size() - std::string(".failure_time").size());
+  std::string n = key.substr(0, key.size() - kFailureSuffix.size());
   if (n.rfind("discrete.", 0) == 0) n = n.substr(9);
   if (n.rfind("lig_", 0) == 0) n = n.substr(4);
   return n;
@@ -89,10 +93,14 @@ std::string csv_num(double v) {
 
 }  // namespace
 
+std::string run_name(const std::string& dir) {
+  const std::string n = fs::path(dir).filename().string();
+  return n.empty() ? fs::path(dir).parent_path().filename().string() : n;
+}
+
 RunFigures run_figures(const std::string& dir, const std::string& channel) {
   RunFigures r;
-  r.name = fs::path(dir).filename().string();
-  if (r.name.empty()) r.name = fs::path(dir).parent_path().filename().string();
+  r.name = run_name(dir);
   r.channel = channel;
   const json s = injury::read_json_file((fs::path(dir) / "summary.json").string());
   const json& model = member(s, "model");
@@ -122,8 +130,7 @@ RunFigures run_figures(const std::string& dir, const std::string& channel) {
   }
 
   for (const auto& [key, value] : member(s, "components").items())
-    if (key.size() > 13 && key.compare(key.size() - 13, 13, ".failure_time") == 0 &&
-        value.is_number())
+    if (key.size() > kFailureSuffix.size() && key.ends_with(kFailureSuffix) && value.is_number())
       r.failures.emplace_back(element_name(key), value.get<double>());
   std::stable_sort(r.failures.begin(), r.failures.end(),
                    [](const auto& a, const auto& b) { return a.second < b.second; });

@@ -39,6 +39,9 @@ struct RunFigures {
   std::array<double, 3> angles_loading{kNone, kNone, kNone}, angles_whole{kNone, kNone, kNone};
 };
 
+// A result folder's name for tables and reports: its last path component ("a/b/" gives "b").
+std::string run_name(const std::string& dir);
+
 // Reads DIR's summary.json, channels.csv and channels_filtered.csv (when present). A missing
 // summary.json or a malformed file raises InputError naming it.
 RunFigures run_figures(const std::string& dir, const std::string& channel = "tibia_Fz");
