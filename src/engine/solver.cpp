@@ -467,6 +467,11 @@ void Solver::stable_timestep() {
     }
   }
   double dt = dtmin * model_.controls.timestep_scale;
+  // With mass scaling the step is held at its target (LS-DYNA DT2MS < 0), not left to float
+  // above it with the smallest elements' step: that step breathes with their vibration, and a
+  // step that varies in phase with a vibration pumps energy into it (central differences keep
+  // the energy for a constant step). Measured: a vibrating fibula lid gained 38 % in 17.5 ms.
+  if (model_.controls.mass_scaling_dt > 0) dt = std::min(dt, model_.controls.mass_scaling_dt);
   if (model_.controls.max_timestep > 0) dt = std::min(dt, model_.controls.max_timestep);
   if (s.cycle == 0 && model_.controls.initial_timestep > 0)
     dt = std::min(dt, model_.controls.initial_timestep);

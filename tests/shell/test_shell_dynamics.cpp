@@ -2,6 +2,7 @@
 // vibration, shells on solids, mass scaling, erosion, thread independence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -251,6 +252,61 @@ TEST(MassScaling, HoldsTheTargetStepAndAddsTheMassItReports) {
   EXPECT_NEAR(m1 - m0, st.added_mass, 1e-9 * m1);
   EXPECT_NEAR(st.part_added_mass[0] + st.part_added_mass[1], st.added_mass, 1e-12 * m1);
   EXPECT_GT(st.part_added_mass[1], 0.0);  // the stiff skin needs mass
+}
+
+// With mass scaling the step stays at its target while the elements vibrate. A step that follows
+// the vibrating element's own estimate every cycle pumps energy into the vibration: central
+// differences conserve energy for a constant step only (Hairer, Lubich & Wanner, "Geometric
+// numerical integration illustrated by the Stormer-Verlet method", Acta Numerica 12, 2003, section
+// 4: a state-dependent step destroys the method's symplecticity). One free Belytschko-Tsay quad of
+// the distal fibula's lid (2.44 x 1.58 mm, 2 mm thick, stiffness hourglass 0.05), mass-scaled to
+// the level-1 step, vibrating in its plane: with the step left to float it gains 0.42 % of its
+// energy in 72,000 cycles; held, 0.02 % (the oscillation of the discrete energy).
+TEST(MassScaling, HeldStepKeepsTheEnergyOfAFreeVibration) {
+  Model m = test::plate_model(2.44e-3, 1.58e-3, 1, 1, 2e-3, 43.8e9, 0.3, 1270);
+  m.controls.hourglass.form = HourglassForm::stiffness;
+  m.controls.hourglass.coefficient = 0.05;
+  m.controls.mass_scaling_dt = 2.25e-7;  // above 0.9 of the element's own step: mass is added
+  m.finalize();
+  Solver s(m);
+  State& st = s.state();
+  // In-plane deformation velocities (+/- 1 m/s, no net translation or spin).
+  const double v[4][2] = {{0.7, -0.4}, {-0.9, 0.8}, {0.5, 0.3}, {-0.1, -0.6}};
+  double mean[2] = {0, 0}, cx = 0, cy = 0;
+  for (int n = 0; n < 4; ++n) {
+    mean[0] += v[n][0] / 4;
+    mean[1] += v[n][1] / 4;
+    cx += st.x[n] / 4;
+    cy += st.y[n] / 4;
+  }
+  double h = 0, j = 0;
+  for (int n = 0; n < 4; ++n) {
+    const double rx = st.x[n] - cx, ry = st.y[n] - cy;
+    h += rx * (v[n][1] - mean[1]) - ry * (v[n][0] - mean[0]);
+    j += rx * rx + ry * ry;
+  }
+  for (int n = 0; n < 4; ++n) {
+    const double rx = st.x[n] - cx, ry = st.y[n] - cy;
+    st.vx[n] = v[n][0] - mean[0] + h / j * ry;
+    st.vy[n] = v[n][1] - mean[1] - h / j * rx;
+  }
+  for (int c = 0; c < 10; ++c) s.cycle();
+  ASSERT_GT(st.added_mass, 0.0);
+  // The total of central differences oscillates within a bound; a pumped vibration drifts. So
+  // the means over the first and the last 2000 cycles are compared.
+  const int cycles = 72000, window = 2000;
+  double first = 0, last = 0, strain_energy = 0;
+  int off_target = 0;
+  for (int c = 0; c < cycles; ++c) {
+    s.cycle();
+    if (std::abs(st.dt - 2.25e-7) > 1e-12 * 2.25e-7) ++off_target;
+    if (c < window) first += st.energy.total() / window;
+    if (c >= cycles - window) last += st.energy.total() / window;
+    strain_energy = std::max(strain_energy, st.energy.internal + st.energy.hourglass);
+  }
+  EXPECT_EQ(off_target, 0);
+  EXPECT_NEAR(last / first, 1.0, 1e-3);
+  EXPECT_GT(strain_energy, 0.1 * first);  // it does vibrate
 }
 
 // A run told to stop when the added mass exceeds a limit stops with "added_mass".
