@@ -261,7 +261,7 @@ TEST(MassScaling, HoldsTheTargetStepAndAddsTheMassItReports) {
 // 4: a state-dependent step destroys the method's symplecticity). One free Belytschko-Tsay quad of
 // the distal fibula's lid (2.44 x 1.58 mm, 2 mm thick, stiffness hourglass 0.05), mass-scaled to
 // the level-1 step, vibrating in its plane: with the step left to float it gains 0.42 % of its
-// energy in 72,000 cycles; held, 0.02 % (the oscillation of the discrete energy).
+// energy in 72,000 cycles; held, it moves by 0.02 %.
 TEST(MassScaling, HeldStepKeepsTheEnergyOfAFreeVibration) {
   Model m = test::plate_model(2.44e-3, 1.58e-3, 1, 1, 2e-3, 43.8e9, 0.3, 1270);
   m.controls.hourglass.form = HourglassForm::stiffness;
@@ -305,7 +305,8 @@ TEST(MassScaling, HeldStepKeepsTheEnergyOfAFreeVibration) {
     strain_energy = std::max(strain_energy, st.energy.internal + st.energy.hourglass);
   }
   EXPECT_EQ(off_target, 0);
-  EXPECT_NEAR(last / first, 1.0, 1e-3);
+  // Held: -2.3e-4 (the slow exchange between its modes over the windows); floating: +4.2e-3.
+  EXPECT_NEAR(last / first, 1.0, 5e-4);
   EXPECT_GT(strain_energy, 0.1 * first);  // it does vibrate
 }
 
