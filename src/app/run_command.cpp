@@ -116,10 +116,10 @@ int check_command(const RunArgs& a) {
   std::cout << fmt::format(
       "{}: ok\n  title: {}\n  nodes: {}\n  solid elements: {}\n  shell elements: {}\n"
       "  parts: {}\n  materials: {}\n  curves: {}\n  node sets: {}\n  end time: {:.6g} s\n"
-      "  initial time step: {:.4e} s (element {}, part {})\n  history channels: {}\n",
+      "  initial time step: {:.4e} s ({})\n  history channels: {}\n",
       a.input, m.title, m.nodes.size(), nh, ns, m.parts.size(), m.materials.size(), m.curves.size(),
-      m.node_sets.size(), m.controls.end_time, s.state().dt, s.state().dt_control_element,
-      s.state().dt_control_part, s.channels().size());
+      m.node_sets.size(), m.controls.end_time, s.state().dt, step_control_text(s.state()),
+      s.channels().size());
   for (const auto& w : m.warnings) std::cout << "  warning: " << w << "\n";
   return 0;
 }

@@ -22,6 +22,15 @@ namespace legsim {
 
 struct Channel;
 
+// The largest stable step a component allows (before the scale factor), and what sets it, so a
+// run can say which element, node, joint or interface controls its step.
+struct StepLimit {
+  double dt = 1e30;
+  const char* what = "";  // "element", "node", "joint", "interface", "body"
+  int64_t id = -1;        // user id of that entity
+  int64_t part = -1;      // user id of its part, -1 where it has none
+};
+
 class Component {
  public:
   virtual ~Component() = default;
@@ -31,7 +40,7 @@ class Component {
   // Force stage at t(n): add to the arrays above. Called after the solid element forces.
   virtual void forces(const Model&, State&) {}
   // The largest stable step this component allows (before the scale factor).
-  virtual double stable_timestep(const Model&, const State&) const { return 1e30; }
+  virtual StepLimit stable_timestep(const Model&, const State&) const { return {}; }
   // After the free velocity update and the rigid walls, before prescribed motion and SPCs:
   // kinematic constraints (rigid bodies set the velocities of their nodes). dta is the step
   // the velocities were advanced over.
@@ -43,7 +52,8 @@ class Component {
   // Output channels (joint reactions, sensors, contact forces, ...).
   virtual void add_channels(const Model&, std::vector<Channel>&) {}
   // Summary items (largest joint violation, contact counts, added mass per part, ...).
-  virtual void summarize(const Model&, const State&, std::vector<std::pair<std::string, double>>&) const {}
+  virtual void summarize(const Model&, const State&,
+                         std::vector<std::pair<std::string, double>>&) const {}
 };
 
 // The components a model needs, in cycle order. Each layer adds one line in components.cpp.

@@ -249,7 +249,7 @@ class ContactComponent final : public Component {
     energy_ -= work;
   }
 
-  double stable_timestep(const Model&, const State&) const override {
+  StepLimit stable_timestep(const Model&, const State&) const override {
     return dt_;
   }
 
@@ -303,7 +303,7 @@ class ContactComponent final : public Component {
       out.push_back({p + "absorbed_energy_J", in.absorbed});
       out.push_back({p + "search_rebuilds", static_cast<double>(in.rebuilds)});
     }
-    out.push_back({"contact_timestep_s", dt_});
+    out.push_back({"contact_timestep_s", dt_.dt});
   }
 
  private:
@@ -788,7 +788,7 @@ class ContactComponent final : public Component {
             c += in.def->rate_damping * ss.area[j] / in.law.thickness;
           double xi = c / (2.0 * std::sqrt(k * meff)) + in.def->viscous_damping;
           const double dt = 2.0 / omega * (std::sqrt(1.0 + xi * xi) - xi) / std::sqrt(2.0);
-          dt_ = std::min(dt_, dt);
+          if (dt < dt_.dt) dt_ = {dt, "interface", in.def->id, -1};
         }
       }
     }
@@ -804,7 +804,7 @@ class ContactComponent final : public Component {
   size_t slaves_ = 0;        // slave nodes of all passes
   std::vector<double> fc_, fold_, xold_;
   double energy_ = 0, energy_booked_ = 0;
-  double dt_ = 1e30;
+  StepLimit dt_;
   bool timestep_ready_ = false;
 };
 

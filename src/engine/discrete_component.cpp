@@ -223,14 +223,14 @@ class DiscreteComponent : public Component {
     damping_pending_ = external_pending_ = 0;
   }
 
-  double stable_timestep(const Model& m, const State& s) const override {
+  StepLimit stable_timestep(const Model& m, const State& s) const override {
     // Gershgorin bound on the highest frequency of the mass-normalised stiffness of the discrete
     // elements: omega^2 <= max over nodes i of sum_e k_e (1/m_i + 1/sqrt(m_i m_j)), and likewise a
     // damping rate; then the critical step of central differences with damping,
     // dt = 2/omega (sqrt(1 + xi^2) - xi) (Belytschko, Liu & Moran 2000, eq. 6.3.14). A node held
     // fixed, or without mass of its own (a body's reference node), does not limit the step.
     const auto& defs = m.discrete.elements;
-    if (defs.empty()) return 1e30;
+    if (defs.empty()) return {};
     std::vector<double>& kk = node_k_;
     std::vector<double>& cc = node_c_;
     auto mass_of = [&](int32_t i) {
@@ -261,7 +261,7 @@ class DiscreteComponent : public Component {
           cc[i] += cel * wi * g;
         });
     }
-    double dt = 1e30;
+    StepLimit lim;
     for (const auto& es : st_)
       for (const EndRef* r : {&es.a, &es.b})
         for_each_node(*r, [&](int32_t i, double) {
@@ -269,9 +269,10 @@ class DiscreteComponent : public Component {
           const double w = std::sqrt(kk[i]);
           const double xi_w = 0.5 * cc[i];  // xi * omega
           // 2/w (sqrt(1 + xi^2) - xi) = 2 / (xi w + sqrt(w^2 + (xi w)^2)), finite for w -> 0.
-          dt = std::min(dt, 2.0 / (xi_w + std::sqrt(w * w + xi_w * xi_w)));
+          const double dt = 2.0 / (xi_w + std::sqrt(w * w + xi_w * xi_w));
+          if (dt < lim.dt) lim = {dt, "node", m.nodes.id[i], -1};
         });
-    return dt;
+    return lim;
   }
 
   void add_channels(const Model& m, std::vector<Channel>& out) override {

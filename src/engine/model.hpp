@@ -160,10 +160,15 @@ struct RigidWall {
 
 struct Controls {
   double end_time = 0;
-  double timestep_scale = 0.9;      // TSSFAC
-  double initial_timestep = 0;      // 0: from the elements
-  double max_timestep = 0;          // 0: no limit
-  double mass_scaling_dt = 0;       // DT2MS target (shell/mass-scaling layer)
+  double timestep_scale = 0.9;  // TSSFAC
+  double initial_timestep = 0;  // 0: from the elements
+  double max_timestep = 0;      // 0: no limit
+  double mass_scaling_dt = 0;   // DT2MS target (shell/mass-scaling layer)
+  // Hold band of the step below the mass-scaling target: the step stays constant while the
+  // elements' estimate lies within [1, 1 + band] of it, and is reset to (1 - band/2) of the
+  // estimate when the estimate leaves that band (at once when it falls). 0: the step follows
+  // the estimate every cycle (solver.cpp, stable_timestep, says why it should not).
+  double timestep_hold = 0.01;
   double max_added_mass_ratio = 0;  // stop when added mass / physical mass exceeds this; 0: never
   double bulk_viscosity_q1 = 1.5, bulk_viscosity_q2 = 0.06;
   HourglassControl hourglass;

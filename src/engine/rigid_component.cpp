@@ -543,7 +543,7 @@ class RigidComponent : public Component {
       for (size_t bi = 0; bi < bodies_.size(); ++bi) set_node_velocities(s, bi);
     }
     for (auto& b : bodies_) b.f_ext = b.t_ext = {};
-    dt_stable_ = 1e30;
+    dt_stable_ = {};
     double work = 0;
     for (size_t ji = 0; ji < joints_.size(); ++ji) {
       evaluate(ji);
@@ -595,23 +595,23 @@ class RigidComponent : public Component {
             (std::isfinite(r.stop_min) || std::isfinite(r.stop_max) ? r.stop_stiffness : 0);
         if (k > 0 && meff > 0) {
           const double wn = std::sqrt(k / meff), zeta = r.damping / (2 * std::sqrt(k * meff));
-          dt_stable_ = std::min(dt_stable_, 2.0 / wn * (std::sqrt(1 + zeta * zeta) - zeta));
+          limit_step(2.0 / wn * (std::sqrt(1 + zeta * zeta) - zeta), "joint", d.id);
         } else if (r.damping > 0 && meff > 0) {
-          dt_stable_ = std::min(dt_stable_, 2.0 * meff / r.damping);
+          limit_step(2.0 * meff / r.damping, "joint", d.id);
         }
       }
     }
     s.internal_pending += work;
     // Accuracy limit, not stability: the mid-step orientation iteration and the linearised joint
     // rows assume a small rotation per step; 0.1 rad keeps their error below 1e-3 of the step's.
-    for (const BodyRt& b : bodies_) {
-      const double w = norm(b.w);
-      if (w > 0) dt_stable_ = std::min(dt_stable_, kMaxRotationPerStep / w);
+    for (size_t bi = 0; bi < bodies_.size(); ++bi) {
+      const double w = norm(bodies_[bi].w);
+      if (w > 0) limit_step(kMaxRotationPerStep / w, "body", defs_.bodies[bi].id);
     }
     started_ = true;
   }
 
-  double stable_timestep(const Model&, const State&) const override { return dt_stable_; }
+  StepLimit stable_timestep(const Model&, const State&) const override { return dt_stable_; }
 
   void constrain_velocities(const Model& m, State& s, double dta) override {
     const double dt = s.dt;
@@ -801,6 +801,10 @@ class RigidComponent : public Component {
   }
 
  private:
+  // The smallest stable step of the joint restraints and the rotation limit, and what sets it.
+  void limit_step(double dt, const char* what, int64_t id) {
+    if (dt < dt_stable_.dt) dt_stable_ = {dt, what, id, -1};
+  }
   Pose pose(int bi) const { return bi < 0 ? Pose{} : Pose{bodies_[bi].x, bodies_[bi].r}; }
 
   void evaluate(size_t ji) {
@@ -1058,7 +1062,7 @@ class RigidComponent : public Component {
   std::vector<double> node_mass_;
   std::vector<ConstraintRow> rows_;
   std::vector<double> k_, factor_, rhs_, scratch_;
-  double dt_stable_ = 1e30;
+  StepLimit dt_stable_;
   double body_ke_ = 0;
   bool started_ = false;
 };

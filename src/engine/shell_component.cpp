@@ -109,11 +109,13 @@ class ShellComponent : public Component {
     s.hourglass_pending += dh;
   }
 
-  double stable_timestep(const Model&, const State& s) const override {
-    double dt = 1e30;
+  StepLimit stable_timestep(const Model& m, const State& s) const override {
+    StepLimit lim;
     for (const auto& b : s.shell_blocks)
-      for (size_t e = 0; e < b.size(); ++e) dt = std::min(dt, b.dt_stable[e]);
-    return dt;
+      for (size_t e = 0; e < b.size(); ++e)
+        if (b.dt_stable[e] < lim.dt)
+          lim = {b.dt_stable[e], "element", b.elem_id[e], m.parts[b.part].id};
+    return lim;
   }
 
   void summarize(const Model&, const State& s,

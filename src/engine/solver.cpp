@@ -445,6 +445,13 @@ void Solver::compute_forces() {
   lap(stage_nodal);
 }
 
+std::string step_control_text(const State& s) {
+  if (s.dt_control_element < 0) return "no element (no stiffness limits the step)";
+  std::string t = fmt::format("{} {}", s.dt_control_what, s.dt_control_element);
+  if (s.dt_control_part >= 0) t += fmt::format(" of part {}", s.dt_control_part);
+  return t;
+}
+
 void Solver::stable_timestep() {
   State& s = state_;
   double dtmin = 1e30;
@@ -458,43 +465,58 @@ void Solver::stable_timestep() {
       }
     }
   }
+  const char* what = "element";
   for (const auto& c : components_) {
-    const double dc = c->stable_timestep(model_, s);
-    if (dc < dtmin) {
-      dtmin = dc;
-      elem = -1;
-      part = -1;
+    const StepLimit lim = c->stable_timestep(model_, s);
+    if (lim.dt < dtmin) {
+      dtmin = lim.dt;
+      what = lim.what;
+      elem = lim.id;
+      part = lim.part;
     }
   }
-  double dt = dtmin * model_.controls.timestep_scale;
-  // With mass scaling the step is held at its target (LS-DYNA DT2MS < 0), not left to float
-  // above it with the smallest elements' step: that step breathes with their vibration, and a
-  // step that varies in phase with a vibration pumps energy into it (central differences keep
-  // the energy for a constant step). Measured: a vibrating fibula lid gained 38 % in 17.5 ms.
-  if (model_.controls.mass_scaling_dt > 0) dt = std::min(dt, model_.controls.mass_scaling_dt);
-  if (model_.controls.max_timestep > 0) dt = std::min(dt, model_.controls.max_timestep);
-  if (s.cycle == 0 && model_.controls.initial_timestep > 0)
-    dt = std::min(dt, model_.controls.initial_timestep);
-  if (dtmin >= 1e30)
-    dt = model_.controls.max_timestep > 0 ? model_.controls.max_timestep
-                                          : model_.controls.end_time / 1000;
+  const Controls& ctl = model_.controls;
+  const double estimate = dtmin * ctl.timestep_scale;
+  // The step is held, not recomputed from the state every cycle. A step that follows the
+  // smallest elements breathes with their vibration, and a step varying in phase with a
+  // vibration pumps energy into it: central differences keep the energy for a constant step
+  // (Hairer, Lubich & Wanner, Acta Numerica 12, 2003, section 4). Measured: a vibrating fibula
+  // lid gained 38 % in 17.5 ms. With mass scaling the step is held at its target (LS-DYNA
+  // DT2MS < 0); below it, or without mass scaling, within a band of the estimate: it still falls
+  // at once when the estimate does, so stability never waits on the hold.
+  const double target = ctl.mass_scaling_dt > 0 ? ctl.mass_scaling_dt : 1e300;
+  const double band = ctl.timestep_hold;
+  double dt = s.dt_held;
+  if (estimate >= target * (1 - 1e-9))  // an element scaled to the target meets it to rounding
+    dt = target;
+  else if (s.cycle == 0 || !(band > 0))
+    dt = estimate;
+  else if (estimate < s.dt_held || estimate > s.dt_held * (1 + band))
+    dt = estimate * (1 - 0.5 * band);
+  s.dt_held = dt;
+  if (ctl.max_timestep > 0) dt = std::min(dt, ctl.max_timestep);
+  if (s.cycle == 0 && ctl.initial_timestep > 0) dt = std::min(dt, ctl.initial_timestep);
+  if (dtmin >= 1e30) dt = ctl.max_timestep > 0 ? ctl.max_timestep : ctl.end_time / 1000;
   s.dt = dt;
+  s.dt_control_what = what;
   s.dt_control_element = elem;
   s.dt_control_part = part;
   if (s.cycle == 0) s.dt_initial = dt;
   if (dt < s.dt_min) {
     s.dt_min = dt;
+    s.dt_min_what = what;
     s.dt_min_element = elem;
   }
   if (s.cycle > 0 && dt < model_.controls.min_timestep_ratio * s.dt_initial) {
     FailureInfo f;
     f.what = "timestep_collapse";
-    f.element = elem;
+    if (std::string_view(what) == "element") f.element = elem;
+    if (std::string_view(what) == "node") f.node = elem;
     f.part = part;
     f.reason = fmt::format(
-        "the time step collapsed to {:.3e} s (initial {:.3e} s), controlled by element "
-        "{} of part {}, at t = {:.6e} s",
-        dt, s.dt_initial, elem, part, s.time);
+        "the time step collapsed to {:.3e} s (initial {:.3e} s), controlled by {}, at t = "
+        "{:.6e} s",
+        dt, s.dt_initial, step_control_text(s), s.time);
     fail(f);
   }
 }

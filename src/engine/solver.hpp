@@ -57,6 +57,8 @@ class RunFailure : public NumericalFailure {
 // initial positions the total-Lagrangian foams need): what the solver and the mass scaling's
 // first pass both hand to hex_forces.
 HexMaterial hex_material(const Model& m, const Material& mat);
+// "element 12 of part 3", "node 40", "joint 2", ...: what controls the current step.
+std::string step_control_text(const State& s);
 HexKernelArgs hex_kernel_args(const Model& m, const State& s);
 
 struct RunOptions {

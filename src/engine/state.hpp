@@ -87,7 +87,12 @@ struct State {
   double internal_pending = 0, hourglass_pending = 0;
   double max_hourglass_ratio = 0;
   double dt_initial = 0, dt_min = 1e30;
-  int64_t dt_min_element = -1, dt_control_element = -1;  // user ids
+  double dt_held = 0;  // the held step (Controls::timestep_hold)
+  // What sets the step: an element of a part, or a node, joint, body or interface of a component
+  // (StepLimit in component.hpp); ids are user ids, -1 for none.
+  const char* dt_control_what = "element";
+  const char* dt_min_what = "element";
+  int64_t dt_min_element = -1, dt_control_element = -1;
   int64_t dt_control_part = -1;
   double added_mass = 0;
   std::vector<double> part_added_mass;  // by Model::parts index, kg (mass_scaling.hpp)

@@ -90,9 +90,12 @@ void ResultWriter::on_start(const Model& m, const State& s, const std::vector<Ch
   write_summary(m, s, "running", 0.0);
   if (!opt_.quiet) {
     std::cerr << fmt::format(
-        "legsim: {} nodes, {} solids, {} shells; initial time step {:.3e} s (element {}); "
+        "legsim: {} nodes, {} solids, {} shells; initial time step {:.3e} s ({}{}); "
         "end time {:.4g} s\n",
-        m.nodes.size(), m.hexes.size(), m.shells.size(), s.dt, s.dt_control_element,
+        m.nodes.size(), m.hexes.size(), m.shells.size(), s.dt, step_control_text(s),
+        m.controls.mass_scaling_dt > 0 && s.dt == m.controls.mass_scaling_dt
+            ? ", held at the mass-scaling target"
+            : "",
         m.controls.end_time);
     for (const auto& w : m.warnings) std::cerr << "legsim: warning: " << w << "\n";
   }
@@ -284,8 +287,9 @@ void ResultWriter::write_summary(const Model& m, const State& s, const std::stri
   j["timestep"] = {
       {"initial", s.dt_initial},
       {"minimum", s.dt_min < 1e30 ? s.dt_min : s.dt_initial},
-      {"minimum_element", s.dt_min_element},
-      {"controlling", {{"element", s.dt_control_element}, {"part", s.dt_control_part}}}};
+      {"minimum_set_by", {{"what", s.dt_min_what}, {"id", s.dt_min_element}}},
+      {"controlling",
+       {{"what", s.dt_control_what}, {"id", s.dt_control_element}, {"part", s.dt_control_part}}}};
   j["added_mass"] = {{"total", s.added_mass}, {"parts", nlohmann::json::object()}};
   add_shell_summary(m, s, j);  // erosion counts, added mass per part
   const Energy& e = s.energy;

@@ -432,8 +432,8 @@ void read_controls(const Map& root, Model& model) {
   if (root.has("controls")) {
     const Map m = root.map("controls");
     m.allow({"end_time", "timestep_scale", "initial_timestep", "max_timestep", "mass_scaling_dt",
-             "max_added_mass_ratio", "bulk_viscosity", "hourglass", "mass_damping", "gravity",
-             "energy_ratio_limits", "min_timestep_ratio"});
+             "timestep_hold", "max_added_mass_ratio", "bulk_viscosity", "hourglass", "mass_damping",
+             "gravity", "energy_ratio_limits", "min_timestep_ratio"});
     // Required unless a section (a rig) has set it; what the user gives wins.
     if (m.has("end_time") || !(c.end_time > 0)) c.end_time = m.positive("end_time");
     c.timestep_scale = m.num("timestep_scale", c.timestep_scale);
@@ -442,6 +442,9 @@ void read_controls(const Map& root, Model& model) {
     c.initial_timestep = m.non_negative("initial_timestep", c.initial_timestep);
     c.max_timestep = m.non_negative("max_timestep", c.max_timestep);
     c.mass_scaling_dt = m.non_negative("mass_scaling_dt", c.mass_scaling_dt);
+    c.timestep_hold = m.num("timestep_hold", c.timestep_hold);
+    if (!(c.timestep_hold >= 0 && c.timestep_hold <= 0.2))
+      m.error("timestep_hold", "must lie in [0, 0.2]");
     c.max_added_mass_ratio = m.non_negative("max_added_mass_ratio", c.max_added_mass_ratio);
     if (m.has("bulk_viscosity")) {
       const Map b = m.map("bulk_viscosity");

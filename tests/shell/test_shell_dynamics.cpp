@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -254,60 +255,135 @@ TEST(MassScaling, HoldsTheTargetStepAndAddsTheMassItReports) {
   EXPECT_GT(st.part_added_mass[1], 0.0);  // the stiff skin needs mass
 }
 
+// One free Belytschko-Tsay quad of the distal fibula's lid (2.44 x 1.58 mm, 2 mm thick, E 43.8 GPa,
+// stiffness hourglass 0.05), vibrating in its plane: in-plane deformation velocities of about
+// 1 m/s, with no net translation or spin.
+struct VibratingQuad {
+  Model model;
+  std::unique_ptr<Solver> solver;
+  VibratingQuad(double mass_scaling_dt, double hold) {
+    model = test::plate_model(2.44e-3, 1.58e-3, 1, 1, 2e-3, 43.8e9, 0.3, 1270);
+    model.controls.hourglass.form = HourglassForm::stiffness;
+    model.controls.hourglass.coefficient = 0.05;
+    model.controls.mass_scaling_dt = mass_scaling_dt;
+    model.controls.timestep_hold = hold;
+    model.finalize();
+    solver = std::make_unique<Solver>(model);
+    State& st = solver->state();
+    const double v[4][2] = {{0.7, -0.4}, {-0.9, 0.8}, {0.5, 0.3}, {-0.1, -0.6}};
+    double mean[2] = {0, 0}, cx = 0, cy = 0;
+    for (int n = 0; n < 4; ++n) {
+      mean[0] += v[n][0] / 4;
+      mean[1] += v[n][1] / 4;
+      cx += st.x[n] / 4;
+      cy += st.y[n] / 4;
+    }
+    double h = 0, j = 0;
+    for (int n = 0; n < 4; ++n) {
+      const double rx = st.x[n] - cx, ry = st.y[n] - cy;
+      h += rx * (v[n][1] - mean[1]) - ry * (v[n][0] - mean[0]);
+      j += rx * rx + ry * ry;
+    }
+    for (int n = 0; n < 4; ++n) {
+      const double rx = st.x[n] - cx, ry = st.y[n] - cy;
+      st.vx[n] = v[n][0] - mean[0] + h / j * ry;
+      st.vy[n] = v[n][1] - mean[1] - h / j * rx;
+    }
+    for (int c = 0; c < 10; ++c) solver->cycle();
+  }
+  // The total energy of central differences oscillates within a bound; a pumped vibration
+  // drifts. So the means over the first and the last 2000 of 72,000 cycles are compared: returns
+  // last / first. Counts the cycles whose step differs from the one before.
+  double energy_drift(int& step_changes, double& strain_energy) {
+    State& st = solver->state();
+    const int cycles = 72000, window = 2000;
+    double first = 0, last = 0, dt_before = st.dt;
+    step_changes = 0;
+    strain_energy = 0;
+    for (int c = 0; c < cycles; ++c) {
+      solver->cycle();
+      if (st.dt != dt_before) ++step_changes;
+      dt_before = st.dt;
+      if (c < window) first += st.energy.total() / window;
+      if (c >= cycles - window) last += st.energy.total() / window;
+      strain_energy = std::max(strain_energy, st.energy.internal + st.energy.hourglass);
+    }
+    strain_energy /= first;
+    return last / first;
+  }
+};
+
 // With mass scaling the step stays at its target while the elements vibrate. A step that follows
 // the vibrating element's own estimate every cycle pumps energy into the vibration: central
 // differences conserve energy for a constant step only (Hairer, Lubich & Wanner, "Geometric
 // numerical integration illustrated by the Stormer-Verlet method", Acta Numerica 12, 2003, section
-// 4: a state-dependent step destroys the method's symplecticity). One free Belytschko-Tsay quad of
-// the distal fibula's lid (2.44 x 1.58 mm, 2 mm thick, stiffness hourglass 0.05), mass-scaled to
-// the level-1 step, vibrating in its plane: with the step left to float it gains 0.42 % of its
-// energy in 72,000 cycles; held, it moves by 0.02 %.
+// 4: a state-dependent step destroys the method's symplecticity). The lid quad, mass-scaled to
+// the level-1 step: with the step left to float above the target it gained 0.42 % of its energy
+// in 72,000 cycles; held, it moves by 0.02 %.
 TEST(MassScaling, HeldStepKeepsTheEnergyOfAFreeVibration) {
-  Model m = test::plate_model(2.44e-3, 1.58e-3, 1, 1, 2e-3, 43.8e9, 0.3, 1270);
-  m.controls.hourglass.form = HourglassForm::stiffness;
-  m.controls.hourglass.coefficient = 0.05;
-  m.controls.mass_scaling_dt = 2.25e-7;  // above 0.9 of the element's own step: mass is added
+  VibratingQuad q(2.25e-7, 0.01);  // 2.25e-7 lies above 0.9 of the element's own step
+  ASSERT_GT(q.solver->state().added_mass, 0.0);
+  int changes = 0;
+  double strain = 0;
+  const double drift = q.energy_drift(changes, strain);
+  EXPECT_EQ(q.solver->state().dt, 2.25e-7);
+  EXPECT_EQ(changes, 0);
+  // Held: -2.3e-4 (the slow exchange between its modes over the windows); floating: +4.2e-3.
+  EXPECT_NEAR(drift, 1.0, 5e-4);
+  EXPECT_GT(strain, 0.1);  // it does vibrate
+}
+
+// Without mass scaling the step is held within a band of the estimate (Controls::timestep_hold):
+// the lid quad at its own step keeps its energy held and gains it when the step follows the
+// estimate every cycle (hold 0, the step of most explicit codes). Measured over 72,000 cycles:
+// held, -1.8e-4 and no change of step; following the estimate, +3.7e-3 and a new step each cycle.
+TEST(TimestepHold, KeepsTheEnergyOfAFreeVibrationWithoutMassScaling) {
+  int changes_held = 0, changes_free = 0;
+  double strain_held = 0, strain_free = 0;
+  VibratingQuad held(0, 0.01), free(0, 0);
+  const double drift_held = held.energy_drift(changes_held, strain_held);
+  const double drift_free = free.energy_drift(changes_free, strain_free);
+  EXPECT_EQ(changes_held, 0);
+  EXPECT_GT(changes_free, 1000);
+  EXPECT_NEAR(drift_held, 1.0, 5e-4);
+  EXPECT_GT(drift_free - 1.0, 4 * std::abs(drift_held - 1.0));
+  EXPECT_GT(strain_held, 0.1);
+}
+
+// The hold never delays a fall of the stable step: a hexahedron crushed at 5 m/s to a third of
+// its height takes, every cycle, a step no larger than 0.9 of its estimate and no smaller than
+// that over 1 + band; the step changes on few cycles only (measured: 165 of 1136, the step
+// falling from 1.8e-6 to 7.2e-7 s, at 0.994-1 of the estimate).
+TEST(TimestepHold, FallsAtOnceWhenTheElementShrinks) {
+  Model m = test::box_model({0.01, 0.01, 0.01}, 1, 1, 1, 10e9, 0.3, 1000);
+  NodalConstraint base;
+  base.nodes = test::nodes_where(m, [](double, double, double z) { return z < 1e-9; });
+  base.dofs = dof_z;
+  m.constraints.push_back(base);
+  PrescribedMotion top;
+  top.nodes = test::nodes_where(m, [](double, double, double z) { return z > 0.01 - 1e-9; });
+  top.component = 2;
+  top.curve = test::add_curve(m, {0, 1}, {-5.0, -5.0});
+  m.prescribed.push_back(top);
+  m.controls.timestep_hold = 0.01;
   m.finalize();
   Solver s(m);
   State& st = s.state();
-  // In-plane deformation velocities (+/- 1 m/s, no net translation or spin).
-  const double v[4][2] = {{0.7, -0.4}, {-0.9, 0.8}, {0.5, 0.3}, {-0.1, -0.6}};
-  double mean[2] = {0, 0}, cx = 0, cy = 0;
-  for (int n = 0; n < 4; ++n) {
-    mean[0] += v[n][0] / 4;
-    mean[1] += v[n][1] / 4;
-    cx += st.x[n] / 4;
-    cy += st.y[n] / 4;
-  }
-  double h = 0, j = 0;
-  for (int n = 0; n < 4; ++n) {
-    const double rx = st.x[n] - cx, ry = st.y[n] - cy;
-    h += rx * (v[n][1] - mean[1]) - ry * (v[n][0] - mean[0]);
-    j += rx * rx + ry * ry;
-  }
-  for (int n = 0; n < 4; ++n) {
-    const double rx = st.x[n] - cx, ry = st.y[n] - cy;
-    st.vx[n] = v[n][0] - mean[0] + h / j * ry;
-    st.vy[n] = v[n][1] - mean[1] - h / j * rx;
-  }
-  for (int c = 0; c < 10; ++c) s.cycle();
-  ASSERT_GT(st.added_mass, 0.0);
-  // The total of central differences oscillates within a bound; a pumped vibration drifts. So
-  // the means over the first and the last 2000 cycles are compared.
-  const int cycles = 72000, window = 2000;
-  double first = 0, last = 0, strain_energy = 0;
-  int off_target = 0;
-  for (int c = 0; c < cycles; ++c) {
+  int cycles = 0, changes = 0;
+  double dt_before = st.dt, worst_over = 0, worst_under = 1;
+  while (st.time < 0.0066 / 5) {
     s.cycle();
-    if (std::abs(st.dt - 2.25e-7) > 1e-12 * 2.25e-7) ++off_target;
-    if (c < window) first += st.energy.total() / window;
-    if (c >= cycles - window) last += st.energy.total() / window;
-    strain_energy = std::max(strain_energy, st.energy.internal + st.energy.hourglass);
+    ++cycles;
+    const double estimate = 0.9 * st.hex_blocks[0].dt_stable[0];
+    worst_over = std::max(worst_over, st.dt / estimate);
+    worst_under = std::min(worst_under, st.dt / estimate);
+    if (st.dt != dt_before) ++changes;
+    dt_before = st.dt;
   }
-  EXPECT_EQ(off_target, 0);
-  // Held: -2.3e-4 (the slow exchange between its modes over the windows); floating: +4.2e-3.
-  EXPECT_NEAR(last / first, 1.0, 5e-4);
-  EXPECT_GT(strain_energy, 0.1 * first);  // it does vibrate
+  EXPECT_LE(worst_over, 1.0);
+  EXPECT_GE(worst_under, 1.0 / 1.01 - 1e-12);
+  EXPECT_LT(st.dt, 0.5 * st.dt_initial);  // the element did shrink
+  EXPECT_LT(changes, cycles / 5);
 }
 
 // A run told to stop when the added mass exceeds a limit stops with "added_mass".
