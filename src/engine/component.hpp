@@ -17,19 +17,11 @@
 
 #include "engine/model.hpp"
 #include "engine/state.hpp"
+#include "engine/step_limit.hpp"
 
 namespace legsim {
 
 struct Channel;
-
-// The largest stable step a component allows (before the scale factor), and what sets it, so a
-// run can say which element, node, joint or interface controls its step.
-struct StepLimit {
-  double dt = 1e30;
-  const char* what = "";  // "element", "node", "joint", "interface", "body"
-  int64_t id = -1;        // user id of that entity
-  int64_t part = -1;      // user id of its part, -1 where it has none
-};
 
 class Component {
  public:

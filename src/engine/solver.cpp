@@ -446,35 +446,27 @@ void Solver::compute_forces() {
 }
 
 std::string step_control_text(const State& s) {
-  if (s.dt_control_element < 0) return "no element (no stiffness limits the step)";
-  std::string t = fmt::format("{} {}", s.dt_control_what, s.dt_control_element);
-  if (s.dt_control_part >= 0) t += fmt::format(" of part {}", s.dt_control_part);
+  const StepLimit& c = s.dt_control;
+  if (c.id < 0) return "no element (no stiffness limits the step)";
+  std::string t = fmt::format("{} {}", c.what, c.id);
+  if (c.part >= 0) t += fmt::format(" of part {}", c.part);
   return t;
 }
 
 void Solver::stable_timestep() {
   State& s = state_;
-  double dtmin = 1e30;
-  int64_t elem = -1, part = -1;
+  StepLimit lim{1e30, "element", -1, -1};
   for (const auto& b : s.hex_blocks) {
     for (size_t e = 0; e < b.size(); ++e) {
-      if (b.dt_stable[e] < dtmin) {
-        dtmin = b.dt_stable[e];
-        elem = b.elem_id[e];
-        part = model_.parts[b.part].id;
-      }
+      if (b.dt_stable[e] < lim.dt)
+        lim = {b.dt_stable[e], "element", b.elem_id[e], model_.parts[b.part].id};
     }
   }
-  const char* what = "element";
   for (const auto& c : components_) {
-    const StepLimit lim = c->stable_timestep(model_, s);
-    if (lim.dt < dtmin) {
-      dtmin = lim.dt;
-      what = lim.what;
-      elem = lim.id;
-      part = lim.part;
-    }
+    const StepLimit cl = c->stable_timestep(model_, s);
+    if (cl.dt < lim.dt) lim = cl;
   }
+  const double dtmin = lim.dt;
   const Controls& ctl = model_.controls;
   const double estimate = dtmin * ctl.timestep_scale;
   // The step is held, not recomputed from the state every cycle. A step that follows the
@@ -498,21 +490,18 @@ void Solver::stable_timestep() {
   if (s.cycle == 0 && ctl.initial_timestep > 0) dt = std::min(dt, ctl.initial_timestep);
   if (dtmin >= 1e30) dt = ctl.max_timestep > 0 ? ctl.max_timestep : ctl.end_time / 1000;
   s.dt = dt;
-  s.dt_control_what = what;
-  s.dt_control_element = elem;
-  s.dt_control_part = part;
+  s.dt_control = lim;
   if (s.cycle == 0) s.dt_initial = dt;
   if (dt < s.dt_min) {
     s.dt_min = dt;
-    s.dt_min_what = what;
-    s.dt_min_element = elem;
+    s.dt_min_control = lim;
   }
   if (s.cycle > 0 && dt < model_.controls.min_timestep_ratio * s.dt_initial) {
     FailureInfo f;
     f.what = "timestep_collapse";
-    if (std::string_view(what) == "element") f.element = elem;
-    if (std::string_view(what) == "node") f.node = elem;
-    f.part = part;
+    if (std::string_view(lim.what) == "element") f.element = lim.id;
+    if (std::string_view(lim.what) == "node") f.node = lim.id;
+    f.part = lim.part;
     f.reason = fmt::format(
         "the time step collapsed to {:.3e} s (initial {:.3e} s), controlled by {}, at t = "
         "{:.6e} s",

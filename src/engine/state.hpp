@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "engine/step_limit.hpp"
 #include "fe/hex8.hpp"
 #include "fe/shell.hpp"
 
@@ -88,12 +89,10 @@ struct State {
   double max_hourglass_ratio = 0;
   double dt_initial = 0, dt_min = 1e30;
   double dt_held = 0;  // the held step (Controls::timestep_hold)
-  // What sets the step: an element of a part, or a node, joint, body or interface of a component
-  // (StepLimit in component.hpp); ids are user ids, -1 for none.
-  const char* dt_control_what = "element";
-  const char* dt_min_what = "element";
-  int64_t dt_min_element = -1, dt_control_element = -1;
-  int64_t dt_control_part = -1;
+  // What sets the current step and what set the smallest one: an element of a part, or a node,
+  // joint, body or interface of a component; ids are user ids, -1 for none.
+  StepLimit dt_control{1e30, "element", -1, -1};
+  StepLimit dt_min_control{1e30, "element", -1, -1};
   double added_mass = 0;
   std::vector<double> part_added_mass;  // by Model::parts index, kg (mass_scaling.hpp)
   // Element work per part (solids and shells; LS-DYNA MATSUM), by Model::parts index, J: tells

@@ -287,9 +287,9 @@ void ResultWriter::write_summary(const Model& m, const State& s, const std::stri
   j["timestep"] = {
       {"initial", s.dt_initial},
       {"minimum", s.dt_min < 1e30 ? s.dt_min : s.dt_initial},
-      {"minimum_set_by", {{"what", s.dt_min_what}, {"id", s.dt_min_element}}},
+      {"minimum_set_by", {{"what", s.dt_min_control.what}, {"id", s.dt_min_control.id}}},
       {"controlling",
-       {{"what", s.dt_control_what}, {"id", s.dt_control_element}, {"part", s.dt_control_part}}}};
+       {{"what", s.dt_control.what}, {"id", s.dt_control.id}, {"part", s.dt_control.part}}}};
   j["added_mass"] = {{"total", s.added_mass}, {"parts", nlohmann::json::object()}};
   add_shell_summary(m, s, j);  // erosion counts, added mass per part
   const Energy& e = s.energy;

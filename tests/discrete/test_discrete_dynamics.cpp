@@ -102,6 +102,8 @@ TEST(DiscreteDynamics, StableStepOfAGroundedSpringIsTwoSqrtMOverK) {
   Solver s(m);
   s.compute_forces();
   EXPECT_NEAR(s.state().dt, 0.9 * 2 * std::sqrt(mass / k), 1e-15);
+  // The run names the spring's free node (user id 2) as what sets the step.
+  EXPECT_EQ(step_control_text(s.state()), "node 2");
 }
 
 // At that step the oscillation is stable with the amplitude of the discrete solution
