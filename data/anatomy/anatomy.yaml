@@ -83,6 +83,11 @@ parameters:
   talus_height: [30, mm, foot_length, "placeholder (coarse display mesh, reference/anatomy.md); scales with the talus length and dome radius (foot length) so that the bone keeps its proportions (and its mesh quality for female05)"]
   talus_head_radius: [15, mm, foot_breadth, "placeholder"]
   talus_neck_medial_shift: [4, mm, foot_breadth, "OpenSim gait2392 talus.vtp: the head's lateral edge 7 mm medial of the body's, its medial edge unchanged (centre moves half that)"]
+  # --- subtalar joint (posterior facet) ---
+  # The facet can be a convex ridge on the calcaneus, the talus concave on it at the gap. The flat
+  # plane lets the talus spin and slide medially on the calcaneus (docs/validation.md,
+  # Calibration); the ridge resists that.
+  subtalar_facet_bend: [0, deg, none, "legsim default 0: a flat plane, on which the model is calibrated. Anatomical value about 40 (Foot Ankle Int 1996;17(12):751-757, Components of the posterior calcaneal facet: its posteromedial portion lies almost in the transverse plane, at about 40 deg to its anterolateral portion), spread evenly over the talus's breadth at the ankle axis; 40 raises uva-5d's level-0 peak by a third (docs/validation.md). The crest runs along the foot's long axis: along the subtalar axis, 23 deg medial of it in plan (Inman 1976), the generated talus's head would hang 9 mm low laterally"]
   # --- calcaneus ---
   calcaneus_length: [77, mm, foot_length, "OpenSim gait2392 foot.vtp: posterior-most point 9.8 mm behind the calcaneus frame to the cuboid step at about 67 mm"]
   calcaneus_height: [49, mm, foot_height, "OpenSim gait2392 foot.vtp: 48.9 mm at 16-24 mm (z -39.1 to +9.8 mm)"]

@@ -107,6 +107,18 @@ struct Frame {
   double x_t0, x_t1, z_pf, z_mm_tip, z_plat, x_tib;
   double x_k, z_k, Rc;
   double y_mm_inner;  // medial malleolus starts medial of this y
+  // Subtalar facet: the talus's plantar face is a cylinder of radius st_R about an x-parallel
+  // axis st_R below its crest (at y = 0, z = z_tb); the calcaneus's top the concentric one at the
+  // gap, so the gap is exact. Beyond st_ycap (clear of the talus) the calcaneus's top eases to
+  // level over st_ease instead of falling on (the sustentaculum stays a shelf). st_R = 0: a flat
+  // plane. The facet's z at y, `offset` below the talus's:
+  double subtalar_z(double y, double offset) const {
+    if (st_R <= 0) return z_tb + offset;
+    const double r = st_R - offset;
+    const double de = offset > 0 ? std::min(st_ycap, 0.9 * r) : 0.95 * r;
+    return z_tb + offset + r - arc_eased(std::min(std::abs(y), 0.99 * r), r, de, st_ease);
+  }
+  double st_R = 0, st_ycap = 0, st_ease = 0;
 };
 
 // An attachment's weights over the surface nodes around the target t. The patch: the nodes within
@@ -246,6 +258,7 @@ class Generator {
   void improve_bones(const std::vector<Bone*>& moving, const std::vector<const Bone*>& others);
   void sets();
   double talus_half_width(double x) const;
+  double talus_centre_y(double tau) const;
 
   const AnatomyParams& p_;
   int r_;
@@ -274,6 +287,22 @@ void Generator::frame() {
   f.x_k = f.x_tib;
   f.z_k = f.z_plat - (f.Rc + P("gap_femur_tibia"));
   f.y_mm_inner = -(0.5 * P("trochlea_breadth_anterior") + 0.002 + P("gap_talus_tibia") + 0.002);
+  // The facet's bend spreads evenly over the talus's breadth at the ankle axis.
+  const double bend = P("subtalar_facet_bend");
+  f.st_R = bend > 0 ? 2 * talus_half_width(f.x_a) / bend : 0.0;
+  // The talus's widest reach from y = 0 (its neck turns medially), plus a margin.
+  for (int i = 0; i <= 64; ++i) {
+    const double tau = i / 64.0, x = f.x_t0 + tau * (f.x_t1 - f.x_t0);
+    const double uc = talus_centre_y(tau);
+    f.st_ycap = std::max(f.st_ycap, std::abs(uc) + talus_half_width(x) + 0.002);
+  }
+  f.st_ease = 0.25 * f.st_ycap;
+}
+
+// Neck and head turn medially (OpenSim talus: the head's lateral edge retreats, its medial edge
+// stays): the section centre moves medially (-y on the right leg) in front of the trochlea.
+double Generator::talus_centre_y(double tau) const {
+  return -P("talus_neck_medial_shift") * smoothstep((tau - 0.6) / 0.4);
 }
 
 double Generator::talus_half_width(double x) const {
@@ -284,7 +313,8 @@ double Generator::talus_half_width(double x) const {
 }
 
 // Talus, swept posterior to anterior (u = y, v = z, w = x). Flat top on the dome cylinder about
-// the (y-parallel) ankle axis, flat plantar face on the subtalar plane, spherical head.
+// the (y-parallel) ankle axis, plantar face on the subtalar facet (flat, or concave on the
+// calcaneus's ridge), spherical head.
 Bone Generator::talus() {
   const Frame f = f_;
   Bone b{"talus", {}, {}};
@@ -297,7 +327,7 @@ Bone Generator::talus() {
   s.layers = 2 * r_;
   s.w0 = f.x_t0;
   s.w1 = f.x_t1;
-  const double R = f.R, de = 0.8 * R, ease = 0.35 * R, xa = f.x_a, ztb = f.z_tb, za = f.z_a;
+  const double R = f.R, de = 0.8 * R, ease = 0.35 * R, xa = f.x_a, za = f.z_a;
   auto top = [=](double x) { return za - arc_eased(x - xa, R, de, ease); };
   const double L = f.x_t1 - f.x_t0, x0 = f.x_t0;
   std::vector<double> hw(65);
@@ -307,13 +337,13 @@ Bone Generator::talus() {
     const int i = std::min(static_cast<int>(t), 63);
     return hw[i] + (t - i) * (hw[i + 1] - hw[i]);
   };
-  // Neck and head turn medially (OpenSim talus: the head's lateral edge retreats, its medial edge
-  // stays): the section centre moves medially (-y on the right leg) in front of the trochlea.
-  const double neck = P("talus_neck_medial_shift");
-  auto box = [=](double tau) {
-    const double x = x0 + tau * L;
-    return SectionBox{-neck * smoothstep((tau - 0.6) / 0.4), 0.5 * (top(x) + ztb), half_width(x),
-                      0.5 * (ztb - top(x))};
+  // On a ridge the plantar face hangs below the crest towards the sides; the box reaches the lower
+  // of its two side drops so that the outline's overshoot meets the cut.
+  auto bottom = [=](double y) { return f.subtalar_z(y, 0.0); };
+  auto box = [=, this](double tau) {
+    const double x = x0 + tau * L, uc = talus_centre_y(tau), a = half_width(x);
+    const double zb = std::max(bottom(uc - a), bottom(uc + a));
+    return SectionBox{uc, 0.5 * (top(x) + zb), a, 0.5 * (zb - top(x))};
   };
   s.box = box;
   s.outline = [=](double tau, double th) {
@@ -322,7 +352,7 @@ Bone Generator::talus() {
     auto o = superellipse(bx.a, bx.b * over, 3.0, th);
     return std::array<double, 2>{bx.uc + o[0], bx.vc + o[1]};
   };
-  auto hook = [=](double&, double& v, double w) { v = std::clamp(v, top(w), ztb); };
+  auto hook = [=](double& u, double& v, double w) { v = std::clamp(v, top(w), bottom(u)); };
   s.hook = hook;
   // Spherical head: its centre sits behind the anterior end so that the whole end section lies
   // inside the sphere (the forefoot's posterior face is this sphere offset by the gap).
@@ -344,7 +374,10 @@ Bone Generator::talus() {
     return xh + std::sqrt(Rh * Rh - d * d) - f.x_t1;
   };
   s.blend1 = 0.5;
-  const SectionBox b0 = box(0.0);
+  // The posterior lid's bulge ends on the cut at the crest (the box reaches the lower sides).
+  SectionBox b0 = box(0.0);
+  b0.vc = 0.5 * (top(x0) + bottom(b0.uc));
+  b0.b = 0.5 * (bottom(b0.uc) - top(x0));
   const double bulge = 0.002 * S("foot_length");
   s.lid0 = [=](double u, double v) {
     const double q = 1 - std::pow((u - b0.uc) / b0.a, 2) - std::pow((v - b0.vc) / b0.b, 2);
@@ -353,12 +386,21 @@ Bone Generator::talus() {
   s.blend0 = 0.25;
   s.solid = [](double) { return true; };
   b.mesh = mesh_body(s);
+  if (f.st_R > 0) {
+    const double zax = f.z_tb + f.st_R;
+    relieve_concave(
+        b.mesh, 0,
+        [=](const Vec3& q) {
+          return Vec3{0, q.y, q.z - zax};
+        },
+        f.st_R);
+  }
   return b;
 }
 
 // Calcaneus (u = y, v = z, w = x) from its posterior-most point (x = 0) forward: flat plantar
-// face on the heel pad, flat top on the subtalar plane (the talus's plantar face + gap), the
-// tuberosity rising behind, a flat cuboid facet in front.
+// face on the heel pad, the subtalar facet on top (the talus's plantar face offset by the gap:
+// flat, or a ridge), the tuberosity rising behind, a flat cuboid facet in front.
 Bone Generator::calcaneus() {
   Bone b{"calcaneus", {}, {}};
   BodySpec& s = b.spec;
@@ -379,6 +421,12 @@ Bone Generator::calcaneus() {
   // weight-bearing face; in front the anterior process lifts off the pad.
   auto top = [=](double x) {
     return table({{0.0, zcb - 0.85 * H}, {0.12, zcb - H}, {0.3, zct}}, x / L);
+  };
+  // The ridge fades in over the tuberosity's front slope, behind the talus.
+  const Frame f = f_;
+  const double gap = P("gap_calcaneus_talus");
+  auto top_at = [=](double x, double y) {
+    return top(x) + smoothstep((x / L - 0.12) / 0.18) * (f.subtalar_z(y, gap) - zct);
   };
   // Sustentaculum tali: a shelf projecting medially (-y) from the upper medial corner under the
   // talar neck (middle facet), over tau 0.45-0.8.
@@ -407,10 +455,10 @@ Bone Generator::calcaneus() {
   };
   // The plantar face turns up into the sides over a quadratic fillet (C1, inside both the flat
   // face and the outline, equal to them outside the band): the flesh tops follow this face, and
-  // a crease running across their plan grid twists them. The subtalar facet keeps its flat cut.
+  // a crease running across their plan grid twists them. The subtalar ridge keeps its sharp cut.
   const double eps = P("calcaneus_plantar_fillet");
-  s.hook = [=](double&, double& v, double w) {
-    v = std::max(fillet_min(v, bottom(w), eps), top(w));
+  s.hook = [=](double& u, double& v, double w) {
+    v = std::max(fillet_min(v, bottom(w), eps), top_at(w, u));
   };
   const SectionBox b0 = box(0.0);
   s.lid0 = [=](double u, double v) {
@@ -733,12 +781,12 @@ void Generator::assemble(const Bone& b, const Classifier& cls) {
 // Node placement within the quality limits (body.hpp improve_body) on the FE bones and the
 // forefoot bodies, once every bone and gap is settled. What may move keeps the gaps: a convex
 // partner's nodes slide along its own analytic surface (talar dome and head, femoral condyles,
-// the flat subtalar and cuboid facets), which keeps their distance to the partner. On the concave
-// partners (the tibia's plateau and plafond, the tarsal body's socket and cuboid facet) a move is
-// kept only if the gap holds both ways, as the gap is measured (nodes of each surface against the
-// facets of the other): the moved node against the partner's facets, and the partner's nodes
-// against the moved node's faces. Nodes near the fibula stay (it was placed by iteration against
-// the measured distances).
+// the calcaneus's subtalar ridge and cuboid facet), which keeps their distance to the partner. On
+// the concave partners (the tibia's plateau and plafond, the talus's subtalar face, the tarsal
+// body's socket and cuboid facet) a move is kept only if the gap holds both ways, as the gap is
+// measured (nodes of each surface against the facets of the other): the moved node against the
+// partner's facets, and the partner's nodes against the moved node's faces. Nodes near the fibula
+// stay (it was placed by iteration against the measured distances).
 void Generator::improve_bones(const std::vector<Bone*>& moving,
                               const std::vector<const Bone*>& others) {
   const double margin = 0.002;
@@ -774,6 +822,7 @@ void Generator::improve_bones(const std::vector<Bone*>& moving,
       add("femur", P("gap_femur_tibia"));
       add("talus", P("gap_talus_tibia"));
     }
+    if (b->name == "talus") add("calcaneus", P("gap_calcaneus_talus"));
     if (b->name == "tarsals") {
       add("talus", P("gap_talus_forefoot"));
       add("calcaneus", P("gap_calcaneus_forefoot"));

@@ -412,6 +412,52 @@ TEST(AnatomyBones, CalcaneusDimensionsAndSustentaculum) {
   EXPECT_NEAR(-lo.y - 0.5 * p.get("calcaneus_width"), p.get("sustentaculum_projection"), 0.002);
 }
 
+// The calcaneus's subtalar articular faces within 10 mm of the crest (y = 0; inside the talus's
+// breadth, clear of the bone's rounded edges): each face's centre y and its tilt about the x
+// axis (rad, from the outward normal; + lateral).
+std::vector<std::pair<double, double>> subtalar_tilts(const LegMesh& m) {
+  const SegmentSet* s = m.find_segment_set("articular_calcaneus_talus_on_calcaneus");
+  EXPECT_NE(s, nullptr);
+  std::vector<std::pair<double, double>> out;
+  if (!s) return out;
+  for (const auto& f : s->faces) {
+    const Vec3 c = 0.25 * (m.node(f[0]) + m.node(f[1]) + m.node(f[2]) + m.node(f[3]));
+    const Vec3 n = cross(m.node(f[2]) - m.node(f[0]), m.node(f[3]) - m.node(f[1]));
+    if (std::abs(c.y) > 0.010 || n.z > -0.5 * norm(n)) continue;
+    out.push_back({c.y, std::atan2(n.y, -n.z)});
+  }
+  return out;
+}
+
+TEST(AnatomySubtalar, DefaultFacetIsThePlaneTheModelIsCalibratedOn) {
+  const auto tilts = subtalar_tilts(leg("male50", 1));
+  EXPECT_GT(tilts.size(), 20u);
+  for (const auto& [y, t] : tilts) EXPECT_LT(std::abs(t), 1e-6) << "face at y = " << y;
+}
+
+TEST(AnatomySubtalar, RidgeIsACylinderFromItsBendAndKeepsTheGap) {
+  // Foot Ankle Int 1996;17:751-757 (data/anatomy/anatomy.yaml): the posterior calcaneal facet's
+  // two portions meet at about 40 deg. Spread over the talus's breadth at the ankle axis (32 mm
+  // on male50), the facet is a cylinder about an x-parallel axis of radius 32 mm / 40 deg, about
+  // 45 mm: each face tilts by asin(y / R). A flat facet (tilt 0) or a bend in the wrong sense
+  // (the crest a groove) fails.
+  const AnatomyParams p = load_anatomy_params("male50", {{"subtalar_facet_bend", 40.0}});
+  for (int level : {0, 1}) {
+    const LegMesh m = generate_leg(p, Side::right, level);
+    const std::string what = "level " + std::to_string(level);
+    int n = 0;
+    for (const auto& [y, t] : subtalar_tilts(m)) {
+      if (std::abs(y) < 0.002) continue;
+      const double r = y / std::sin(t);
+      EXPECT_GT(r, 0.038) << what << ", face at y = " << y;
+      EXPECT_LT(r, 0.055) << what << ", face at y = " << y;
+      ++n;
+    }
+    EXPECT_GT(n, 4) << what;
+    expect_gaps(m, p, "male50 ridge " + what);
+  }
+}
+
 TEST(AnatomySets, LigamentLandmarkAndArticularSetsExist) {
   const LegMesh& m = leg("male50", 1);
   for (const char* n : {"lig_ATiT_tibia",

@@ -50,16 +50,9 @@ TEST(StepControl, NamesTheSmallestElementByUserIdWithItsPart) {
 // although another element set the initial step.
 TEST(StepControl, CollapseNamesTheCrushedElement) {
   Model m = two_parts(0.008);
-  NodalConstraint base;
-  base.nodes = test::nodes_where(m, [](double x, double, double) { return x < 1e-9; });
-  base.dofs = dof_x;
-  m.constraints.push_back(base);
+  test::fix_where(m, dof_x, [](double x, double, double) { return x < 1e-9; });
   // The thick element's far face (x = 10 mm) and the thin element with it move towards x = 0.
-  PrescribedMotion push;
-  push.nodes = test::nodes_where(m, [](double x, double, double) { return x > 0.005; });
-  push.component = 0;
-  push.curve = test::add_curve(m, {0, 1}, {-5.0, -5.0});
-  m.prescribed.push_back(push);
+  test::push_where(m, 0, -5.0, [](double x, double, double) { return x > 0.005; });
   m.controls.min_timestep_ratio = 0.7;
   m.finalize();
   Solver s(m);

@@ -356,15 +356,8 @@ TEST(TimestepHold, KeepsTheEnergyOfAFreeVibrationWithoutMassScaling) {
 // falling from 1.8e-6 to 7.2e-7 s, at 0.994-1 of the estimate).
 TEST(TimestepHold, FallsAtOnceWhenTheElementShrinks) {
   Model m = test::box_model({0.01, 0.01, 0.01}, 1, 1, 1, 10e9, 0.3, 1000);
-  NodalConstraint base;
-  base.nodes = test::nodes_where(m, [](double, double, double z) { return z < 1e-9; });
-  base.dofs = dof_z;
-  m.constraints.push_back(base);
-  PrescribedMotion top;
-  top.nodes = test::nodes_where(m, [](double, double, double z) { return z > 0.01 - 1e-9; });
-  top.component = 2;
-  top.curve = test::add_curve(m, {0, 1}, {-5.0, -5.0});
-  m.prescribed.push_back(top);
+  test::fix_where(m, dof_z, [](double, double, double z) { return z < 1e-9; });
+  test::push_where(m, 2, -5.0, [](double, double, double z) { return z > 0.01 - 1e-9; });
   m.controls.timestep_hold = 0.01;
   m.finalize();
   Solver s(m);
