@@ -356,7 +356,11 @@ Bone Generator::talus() {
   s.hook = hook;
   // Spherical head: its centre sits behind the anterior end so that the whole end section lies
   // inside the sphere (the forefoot's posterior face is this sphere offset by the gap).
-  const SectionBox hb = box(1.0);
+  // Its centre from the section at the crest, as on a flat facet (the ridge's lower sides would
+  // drop it and bring the socket's rim under the crest closer than the gap).
+  SectionBox hb = box(1.0);
+  hb.vc = 0.5 * (top(f.x_t1) + bottom(hb.uc));
+  hb.b = 0.5 * (bottom(hb.uc) - top(f.x_t1));
   double dmax = 0;
   for (int i = 0; i < 256; ++i) {
     auto o = s.outline(1.0, 2 * kPi * i / 256);
