@@ -54,7 +54,9 @@ void add_anatomy_command(CLI::App& app, int& exit_status) {
   sub->add_option("--level", opt->level, "refinement level (0 = thesis resolution)")
       ->check(CLI::Range(0, 4))
       ->capture_default_str();
-  sub->add_option("--set", opt->sets, "override NAME=VALUE (data-file units: mm, deg)");
+  sub->add_option("--set", opt->sets,
+                  "override NAME=VALUE (data-file units: mm, deg), or PART.thickness (mm) or "
+                  "PART.density (kg/m3)");
   sub->add_option("--out", opt->out, "output folder")->required();
   sub->callback([opt, &exit_status]() {
     try {

@@ -40,6 +40,38 @@ double unit_factor(const std::string& file, const YAML::Node& n, const std::stri
   throw InputError(where(file, n), "unknown unit '" + unit + "' (expected mm, deg or -)");
 }
 
+// PART.FIELD=VALUE on the parts table (errors carry no location: the override's source, a
+// scenario or --set, adds its own), in its units (thickness mm, density kg/m3): the tarsal
+// cortex's thickness is a calibration knob a study varies from a scenario. (A leg model scales a
+// segment's densities to its target mass, so there density sets the split between its parts.)
+void apply_part_override(AnatomyParams& p, const std::string& part, const std::string& field,
+                         double value) {
+  const std::string name = part + "." + field;
+  auto it = p.parts.find(part);
+  if (it == p.parts.end())
+    throw InputError("override '" + name + "': no part '" + part + "' in the parts table");
+  PartProps& pp = it->second;
+  double* slot = nullptr;
+  double factor = 1.0;
+  if (field == "thickness") {
+    if (pp.thickness <= 0)
+      throw InputError("override '" + name + "': part '" + part +
+                       "' is a solid part (no thickness)");
+    slot = &pp.thickness, factor = 1e-3;
+  } else if (field == "density") {
+    slot = &pp.density;
+  } else {
+    throw InputError("override '" + name +
+                     "': expected a part field thickness (mm) or "
+                     "density (kg/m3)");
+  }
+  if (!(value > 0))
+    throw InputError("override '" + name + "': expected a positive value, got " +
+                     std::to_string(value));
+  *slot = value * factor;
+  pp.source = "override";
+}
+
 }  // namespace
 
 double AnatomyParams::get(const std::string& name) const {
@@ -193,10 +225,13 @@ AnatomyParams load_anatomy_params(const std::string& preset,
 
   for (const auto& [name, value] : overrides) {
     if (name == "stature") continue;
+    if (const auto dot = name.find('.'); dot != std::string::npos) {
+      apply_part_override(p, name.substr(0, dot), name.substr(dot + 1), value);
+      continue;
+    }
     auto it = p.values.find(name);
     if (it == p.values.end())
-      throw InputError(SourceLocation{file, 0, 0},
-                       "override '" + name + "': no such anatomy parameter");
+      throw InputError("override '" + name + "': no such anatomy parameter (in " + file + ")");
     const YAML::Node e = params[name];
     p.values[name] = value * unit_factor(file, e[1], e[1].as<std::string>());
     p.sources[name] = "override";

@@ -49,7 +49,8 @@ struct AnatomyParams {
 std::string anatomy_data_dir();
 
 // Loads the preset (female05, male50, male95) and applies overrides (NAME=VALUE in the data file's
-// units: mm, deg). The override "stature" (mm) rescales every group through the ANSUR fits.
+// units: mm, deg). The override "stature" (mm) rescales every group through the ANSUR fits;
+// "PART.thickness" (mm) and "PART.density" (kg/m3) set a row of the parts table.
 AnatomyParams load_anatomy_params(const std::string& preset,
                                   const std::vector<std::pair<std::string, double>>& overrides);
 

@@ -59,6 +59,33 @@ TEST(AnatomyParams, OverrideInFileUnits) {
   EXPECT_NEAR(p.get("gap_talus_tibia"), 0.0015, 1e-12);
 }
 
+TEST(AnatomyParams, PartOverrideSetsTheShellThicknessInMillimetres) {
+  const AnatomyParams p = load_anatomy_params(
+      "male50", {{"talus_cortical.thickness", 0.35}, {"calcaneus_trabecular.density", 900}});
+  EXPECT_NEAR(p.parts.at("talus_cortical").thickness, 0.35e-3, 1e-15);
+  EXPECT_EQ(p.parts.at("talus_cortical").source, "override");
+  EXPECT_DOUBLE_EQ(p.parts.at("calcaneus_trabecular").density, 900.0);
+  // The other rows keep the data file's values (calcaneus cortex 0.5 mm).
+  EXPECT_NEAR(p.parts.at("calcaneus_cortical").thickness, 0.5e-3, 1e-15);
+}
+
+TEST(AnatomyParams, BadPartOverrideNamesPartAndField) {
+  auto message = [](const std::string& name, double v) {
+    try {
+      load_anatomy_params("male50", {{name, v}});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("talus_cortcal.thickness", 0.3).find("no part 'talus_cortcal'"),
+            std::string::npos);
+  EXPECT_NE(message("talus_cortical.thicknes", 0.3).find("thickness (mm) or density"),
+            std::string::npos);
+  EXPECT_NE(message("talus_trabecular.thickness", 0.3).find("solid part"), std::string::npos);
+  EXPECT_NE(message("talus_cortical.thickness", -1).find("positive"), std::string::npos);
+}
+
 TEST(AnatomyParams, StatureOverrideFollowsAnsurFits) {
   // reference/anatomy.md: men's foot length = 30.1 + 0.1373 S.
   const AnatomyParams p = load_anatomy_params("male50", {{"stature", 1900}});

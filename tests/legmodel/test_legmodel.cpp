@@ -171,6 +171,32 @@ TEST(LegModel, FootplatePulseMovesThePlateTowardsTheKnee) {
   EXPECT_GT(disp, 0.0);
 }
 
+// The calibration knob, the tarsal cortex's thickness, is set from a scenario file as an anatomy
+// override (PART.thickness in mm) and reaches the model's shell section; the other parts keep the
+// data file's value.
+TEST(LegModel, ScenarioSetsThePartThicknessOfTheAnatomy) {
+  auto thickness = [](const Model& m, const std::string& part) {
+    for (const auto& p : m.parts)
+      if (p.name == part) return m.sections[m.section_index(p.section_id)].thickness;
+    return -1.0;
+  };
+  const std::string controls = "controls: {end_time: 1.0e-3}\n";
+  const Model m = load_scenario_text(
+      "version: 1\nleg_model: {preset: female05, level: 0,\n"
+      "  anatomy: {talus_cortical.thickness: 0.35}}\n" +
+          controls,
+      "test:part-override");
+  EXPECT_NEAR(thickness(m, "talus_cortical"), 0.35e-3, 1e-15);
+  EXPECT_NEAR(thickness(m, "calcaneus_cortical"), 0.5e-3, 1e-15);
+  try {
+    load_scenario_text("version: 1\nleg_model: {anatomy: {talus_cortical.thick: 1}}\n" + controls,
+                       "test:part-override-bad");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("talus_cortical.thick"), std::string::npos) << e.what();
+  }
+}
+
 // The tarsometatarsal joint is soft only within its small range (Ouzounian and Shereff 1989:
 // about 5 deg) and stops beyond it; the toe joint has no stop. (With the soft curve alone the
 // tarsal body spun 0.39 rad against the talus under uva-3a's clamp.)
