@@ -139,6 +139,7 @@ json assess_result_dir(const std::string& dir, const InjuryOptions& o) {
   std::sort(fractures.begin(), fractures.end(), [](const json& a, const json& b) {
     return a["time"].get<double>() < b["time"].get<double>();
   });
+  injury["local_assessment"] = !states.empty();
   injury["regions"] = region_list;
   injury["fractures"] = fractures;
 

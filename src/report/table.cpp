@@ -135,7 +135,14 @@ RunFigures run_figures(const std::string& dir, const std::string& channel) {
   std::stable_sort(r.failures.begin(), r.failures.end(),
                    [](const auto& a, const auto& b) { return a.second < b.second; });
 
-  const json& ff = member(member(s, "injury"), "first_fracture");
+  const json& inj = member(s, "injury");
+  if (inj.is_object() && inj.contains("local_assessment") && inj["local_assessment"].is_boolean())
+    r.fractures_assessed = inj["local_assessment"].get<bool>();
+  else if (inj.is_object())  // summaries before the flag: assessed if anything local is there
+    r.fractures_assessed =
+        inj.contains("first_fracture") ||
+        (inj.contains("regions") && inj["regions"].is_array() && !inj["regions"].empty());
+  const json& ff = member(inj, "first_fracture");
   if (ff.is_object()) {
     r.first_fracture_bone = ff.value("bone", "");
     r.first_fracture_region = ff.value("region", "");
@@ -179,7 +186,8 @@ std::string figures_markdown(const std::vector<RunFigures>& runs) {
                                  : fmt::format("{:.0f} N at {:.1f} ms{}", r.peak, 1e3 * r.peak_time,
                                                r.cfc > 0 ? fmt::format(", CFC {}", r.cfc) : "");
     const std::string fracture =
-        r.first_fracture_bone.empty()
+        !r.fractures_assessed ? "not assessed (no fields)"
+        : r.first_fracture_bone.empty()
             ? "none"
             : fmt::format("{} {}, {:.1f} ms{}", r.first_fracture_bone, r.first_fracture_region,
                           1e3 * r.first_fracture_time,

@@ -29,7 +29,9 @@ struct RunFigures {
   double peak = kNone, peak_time = kNone, raw_peak = kNone;
   // Discrete elements that failed, with their failure time (s), in time order.
   std::vector<std::pair<std::string, double>> failures;
-  // First element past its limit (injury.first_fracture), "" when none.
+  // First element past its limit (injury.first_fracture), "" when none. Without field states
+  // (--no-fields) the elements are not assessed: "none" would claim what was not looked at.
+  bool fractures_assessed = true;
   std::string first_fracture_bone, first_fracture_region;
   double first_fracture_time = kNone, first_fracture_force = kNone;
   // Loading phase: from the start to the time the (filtered) channel falls below a tenth of its

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -217,6 +218,18 @@ TEST(InjuryLocal, NoFractureGivesEmptyListAndSummaryMerge) {
   for (const auto& line : s["injury"]["skipped"])
     said |= line.get<std::string>().find("tibia_Fz") != std::string::npos;
   EXPECT_TRUE(said) << s["injury"]["skipped"].dump(1);
+}
+
+// A run without field states (--no-fields) has its bones unassessed, which its empty fracture
+// list alone cannot tell from an assessed run without fracture: local_assessment says which.
+TEST(InjuryLocal, RunWithoutFieldsSaysItsBonesWereNotAssessed) {
+  const std::string dir = fixture::temp_dir("local_no_fields");
+  fixture::write_run(dir, fixture::Run{});
+  EXPECT_TRUE(legsim::injury::assess_result_dir(dir, {})["local_assessment"].get<bool>());
+  std::filesystem::remove_all(dir + "/fields");
+  const json inj = legsim::injury::assess_result_dir(dir, {});
+  EXPECT_FALSE(inj["local_assessment"].get<bool>());
+  EXPECT_TRUE(inj["fractures"].empty());
 }
 
 // The first predicted fracture carries the tibia compression at its time: the load a test that

@@ -129,6 +129,22 @@ TEST(Table, FiguresOfARunFromItsSummaryAndHistories) {
       << md;
   EXPECT_NE(md.find("- uva-run: LP 12.0 ms, PF 15.0 ms"), std::string::npos) << md;
 
+  // A run without field states: its bones were not assessed, which "none" would hide.
+  EXPECT_TRUE(r.fractures_assessed);
+  fixture::Run no_fields = table_run();
+  no_fields.extra_summary["injury"] = {{"local_assessment", false},
+                                       {"fractures", nlohmann::json::array()}};
+  const std::string dir2 = fixture::temp_dir("table_no_fields") + "/uva-run";
+  fixture::write_run(dir2, no_fields);
+  RunFigures unassessed = legsim::report::run_figures(dir2);
+  EXPECT_FALSE(unassessed.fractures_assessed);
+  EXPECT_TRUE(unassessed.first_fracture_bone.empty());
+  EXPECT_NE(legsim::report::figures_markdown({unassessed}).find("| not assessed (no fields) |"),
+            std::string::npos);
+  RunFigures clean = unassessed;
+  clean.fractures_assessed = true;
+  EXPECT_NE(legsim::report::figures_markdown({clean}).find("| 2 | none |"), std::string::npos);
+
   const std::string csv = legsim::report::figures_csv({r});
   std::istringstream lines(csv);
   std::string header, row, extra;
