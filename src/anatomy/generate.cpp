@@ -354,13 +354,19 @@ Bone Generator::talus() {
   };
   auto hook = [=](double& u, double& v, double w) { v = std::clamp(v, top(w), bottom(u)); };
   s.hook = hook;
+  // The section's box down to the crest, as on a flat facet: the end caps are shaped on it (the
+  // ridge's lower sides would drop the head and bring the socket's rim under the crest closer
+  // than the gap, and bulge the posterior lid past the cut).
+  auto crest_box = [=](double tau) {
+    SectionBox bx = box(tau);
+    const double x = x0 + tau * L;
+    bx.vc = 0.5 * (top(x) + bottom(bx.uc));
+    bx.b = 0.5 * (bottom(bx.uc) - top(x));
+    return bx;
+  };
   // Spherical head: its centre sits behind the anterior end so that the whole end section lies
   // inside the sphere (the forefoot's posterior face is this sphere offset by the gap).
-  // Its centre from the section at the crest, as on a flat facet (the ridge's lower sides would
-  // drop it and bring the socket's rim under the crest closer than the gap).
-  SectionBox hb = box(1.0);
-  hb.vc = 0.5 * (top(f.x_t1) + bottom(hb.uc));
-  hb.b = 0.5 * (bottom(hb.uc) - top(f.x_t1));
+  const SectionBox hb = crest_box(1.0);
   double dmax = 0;
   for (int i = 0; i < 256; ++i) {
     auto o = s.outline(1.0, 2 * kPi * i / 256);
@@ -378,10 +384,8 @@ Bone Generator::talus() {
     return xh + std::sqrt(Rh * Rh - d * d) - f.x_t1;
   };
   s.blend1 = 0.5;
-  // The posterior lid's bulge ends on the cut at the crest (the box reaches the lower sides).
-  SectionBox b0 = box(0.0);
-  b0.vc = 0.5 * (top(x0) + bottom(b0.uc));
-  b0.b = 0.5 * (bottom(b0.uc) - top(x0));
+  // The posterior lid's bulge ends on the cut at the crest.
+  const SectionBox b0 = crest_box(0.0);
   const double bulge = 0.002 * S("foot_length");
   s.lid0 = [=](double u, double v) {
     const double q = 1 - std::pow((u - b0.uc) / b0.a, 2) - std::pow((v - b0.vc) / b0.b, 2);
