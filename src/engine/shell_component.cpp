@@ -72,6 +72,7 @@ class ShellComponent : public Component {
         for (size_t e = e0; e < e1; ++e) {
           wi += b.d_internal[e];
           wh += b.d_hourglass[e];
+          b.hourglass_energy[e] += b.d_hourglass[e];
         }
         chunk_work_[2 * c] = wi;
         chunk_work_[2 * c + 1] = wh;

@@ -681,9 +681,11 @@ void Solver::update_velocities() {
 void Solver::sum_element_work() {
   State& s = state_;
   double di = 0, dh = 0;
-  for (const auto& b : s.hex_blocks) {
+  for (auto& b : s.hex_blocks) {
     const double bi = chunked_sum(b.size(), [&](size_t e) { return b.d_internal[e]; });
     const double bh = chunked_sum(b.size(), [&](size_t e) { return b.d_hourglass[e]; });
+    // Where the hourglass energy sits (the field output): summed per part it is matsum's figure.
+    for (size_t e = 0; e < b.size(); ++e) b.hourglass_energy[e] += b.d_hourglass[e];
     s.part_internal[b.part] += bi;
     s.part_hourglass[b.part] += bh;
     di += bi;

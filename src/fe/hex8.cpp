@@ -28,6 +28,7 @@ void HexBlock::resize_state() {
   dt_stable.assign(n, 0.0);
   d_internal.assign(n, 0.0);
   d_hourglass.assign(n, 0.0);
+  hourglass_energy.assign(n, 0.0);
   alive.assign(n, 1);
   history.assign(6 * n, 0.0);
   if (region.size() != n) region.assign(n, 0);

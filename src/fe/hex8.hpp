@@ -37,13 +37,14 @@ struct HexBlock {
   // The 12 generalized hourglass forces (mode m, direction i) of element e at
   // hg_force[(3 m + i) size() + e]: slot by slot, so a batch of W elements loads each at once.
   std::vector<double> hg_force;
-  std::vector<double> hg_power;     // their power with the velocity before them
-  std::vector<double> volume;       // current, m^3
-  std::vector<double> volume0;      // initial (exact), m^3
-  std::vector<double> bulk_q;       // bulk viscosity pressure, Pa
-  std::vector<double> dt_stable;    // element stable step (before the scale factor), s
-  std::vector<double> d_internal;   // internal work this cycle, J
-  std::vector<double> d_hourglass;  // hourglass work this cycle, J
+  std::vector<double> hg_power;          // their power with the velocity before them
+  std::vector<double> volume;            // current, m^3
+  std::vector<double> volume0;           // initial (exact), m^3
+  std::vector<double> bulk_q;            // bulk viscosity pressure, Pa
+  std::vector<double> dt_stable;         // element stable step (before the scale factor), s
+  std::vector<double> d_internal;        // internal work this cycle, J
+  std::vector<double> d_hourglass;       // hourglass work this cycle, J
+  std::vector<double> hourglass_energy;  // hourglass work since the start, J (field output)
   std::vector<uint8_t> alive;
   std::vector<double> history;  // material history (foams, fe/foam.hpp)
 

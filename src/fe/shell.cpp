@@ -20,6 +20,7 @@ void ShellBlock::resize_state() {
   dt_stable.assign(n, 1e30);
   d_internal.assign(n, 0.0);
   d_hourglass.assign(n, 0.0);
+  hourglass_energy.assign(n, 0.0);
   mass_factor.assign(n, 1.0);
   alive.assign(n, 1);
   if (region.size() != n) region.assign(n, 0);

@@ -64,7 +64,8 @@ struct ShellBlock {
   LaneVector hg_lanes;              // 5 per element: hourglass generalized forces x y w rx ry
   std::vector<double> hg_power;
   std::vector<double> dt_stable, d_internal, d_hourglass;
-  std::vector<double> mass_factor;  // (physical + added) / physical element mass
+  std::vector<double> hourglass_energy;  // hourglass work since the start, J (field output)
+  std::vector<double> mass_factor;       // (physical + added) / physical element mass
   std::vector<uint8_t> alive;
 
   size_t size() const { return elem_id.size(); }

@@ -57,6 +57,7 @@ void append_shell_cells(const Model& m, const State& s, vtu::Grid& g, CellArrays
       double p3[3];
       principal_stresses(st, p3);
       c.principal.insert(c.principal.end(), p3, p3 + 3);
+      c.hourglass_energy.push_back(b.hourglass_energy[e]);
     }
   }
 }

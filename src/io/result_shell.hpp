@@ -30,6 +30,7 @@ struct CellArrays {
   std::vector<double>& pressure;
   std::vector<double>& plastic_strain;
   std::vector<double>& principal;  // 3 per cell
+  std::vector<double>& hourglass_energy;
 };
 
 // Appends the shell cells (VTK 9 quad, 5 triangle) and their generic values; then, for every

@@ -218,7 +218,7 @@ void ResultWriter::on_field(const Model& m, const State& s) {
   std::vector<int64_t> eid;
   std::vector<int32_t> pid, rid;
   std::vector<uint8_t> alive;
-  std::vector<double> vm, pr, ep, ps;
+  std::vector<double> vm, pr, ep, ps, hg;
   for (const auto& b : s.hex_blocks) {
     for (size_t e = 0; e < b.size(); ++e) {
       for (int k = 0; k < 8; ++k) g.connectivity.push_back(b.conn[8 * e + k]);
@@ -236,9 +236,10 @@ void ResultWriter::on_field(const Model& m, const State& s) {
       double p3[3];
       principal_stresses(st, p3);
       ps.insert(ps.end(), p3, p3 + 3);
+      hg.push_back(b.hourglass_energy[e]);
     }
   }
-  append_shell_cells(m, s, g, CellArrays{eid, pid, rid, alive, vm, pr, ep, ps});
+  append_shell_cells(m, s, g, CellArrays{eid, pid, rid, alive, vm, pr, ep, ps, hg});
   g.cell_data.push_back(vtu::make_array("element_id", "Int64", 1, eid));
   g.cell_data.push_back(vtu::make_array("part_id", "Int32", 1, pid));
   g.cell_data.push_back(vtu::make_array("region_id", "Int32", 1, rid));
@@ -247,6 +248,7 @@ void ResultWriter::on_field(const Model& m, const State& s) {
   g.cell_data.push_back(vtu::make_array("pressure", "Float64", 1, pr));
   g.cell_data.push_back(vtu::make_array("plastic_strain", "Float64", 1, ep));
   g.cell_data.push_back(vtu::make_array("principal_stress", "Float64", 3, ps));
+  g.cell_data.push_back(vtu::make_array("hourglass_energy", "Float64", 1, hg));
   g.cell_data.push_back(vtu::make_array("max_von_mises", "Float64", 1, pk_vm_));
   g.cell_data.push_back(vtu::make_array("t_max_von_mises", "Float64", 1, pk_tvm_));
   g.cell_data.push_back(vtu::make_array("max_principal1", "Float64", 1, pk_s1_));

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -218,6 +219,13 @@ TEST(Cli, RunWritesConsistentResultFolder) {
   EXPECT_TRUE(j["energy"].contains("max_hourglass_ratio"));
   EXPECT_NEAR(j["end_time"].get<double>(), 2e-5, 1e-12);
   EXPECT_TRUE(fs::exists(out / "energy.csv"));
+  // Every state gives each cell's hourglass energy, to find the elements that carry it.
+  for (const auto& e : fs::directory_iterator(out / "fields")) {
+    if (e.path().extension() != ".vtu") continue;
+    std::ifstream v(e.path());
+    const std::string text((std::istreambuf_iterator<char>(v)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("Name=\"hourglass_energy\""), std::string::npos) << e.path();
+  }
 }
 
 // A built-in leg scenario records what its leg was built from, and the injury assessment takes

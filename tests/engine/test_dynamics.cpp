@@ -69,14 +69,16 @@ TEST(Dynamics, FreeVibrationConservesEnergyOver20Periods) {
   const double e0 = s.state().energy.kinetic;
   ASSERT_GT(e0, 0);
   // Period from the zero crossings of the tip velocity (downward crossings).
-  const auto tip = test::nodes_where(m, [&](double x, double y, double z) { return x > L - 1e-9 && y < 1e-9 && z < 1e-9; });
+  const auto tip = test::nodes_where(
+      m, [&](double x, double y, double z) { return x > L - 1e-9 && y < 1e-9 && z < 1e-9; });
   std::vector<double> crossings;
   double v_prev = s.state().vx[tip[0]], t_prev = 0, e_dev = 0;
   while (s.state().time < 20 * period) {
     s.cycle();
     const State& st = s.state();
     const double v = st.vx[tip[0]];
-    if (v_prev > 0 && v <= 0) crossings.push_back(t_prev + v_prev / (v_prev - v) * (st.time - t_prev));
+    if (v_prev > 0 && v <= 0)
+      crossings.push_back(t_prev + v_prev / (v_prev - v) * (st.time - t_prev));
     v_prev = v;
     t_prev = st.time;
     const double e = st.energy.kinetic + st.energy.internal + st.energy.hourglass;
@@ -128,4 +130,37 @@ TEST(Dynamics, BarOnRigidWallConservesMomentumWithWallImpulse) {
   EXPECT_NEAR(p + impulse, p0, 1e-6 * std::abs(p0));
   EXPECT_GE(zmin, -1e-9);
   EXPECT_NEAR(s.state().energy.ratio(), 1.0, 0.02);
+}
+
+// The per-element hourglass energy (the field output) is where the hourglass work was done: a
+// bar of six hexahedra whose last element starts in its xi-eta hourglass mode (z velocity of sign
+// (x - xc)(y - yc) on its eight nodes) has it in that element and none in the first, which no
+// force has reached after two cycles; summed over the part, it is the part's hourglass energy.
+TEST(Dynamics, HourglassEnergyPerElementIsWhereTheModeIs) {
+  const double L = 0.06, a = 0.01;
+  Model m = test::box_model({L, a, a}, 6, 1, 1, 1e7, 0.3, 1000);
+  const double xc = L - a / 2, yc = a / 2;
+  for (size_t i = 0; i < m.nodes.size(); ++i) {
+    if (m.nodes.x[i] < L - a - 1e-9) continue;
+    InitialVelocity iv;
+    iv.nodes = {static_cast<int32_t>(i)};
+    iv.velocity = {0, 0, ((m.nodes.x[i] - xc) * (m.nodes.y[i] - yc) > 0 ? 1.0 : -1.0)};
+    m.initial_velocities.push_back(iv);
+  }
+  m.controls.hourglass = {HourglassForm::stiffness, 0.1};
+  m.finalize();
+  Solver s(m);
+  s.cycle();
+  s.cycle();
+  const HexBlock& b = s.state().hex_blocks.at(0);
+  ASSERT_EQ(b.size(), 6u);
+  EXPECT_EQ(b.hourglass_energy[0], 0.0);
+  EXPECT_GT(b.hourglass_energy[5], 0.0);
+  for (size_t e = 0; e < 5; ++e) EXPECT_LT(b.hourglass_energy[e], b.hourglass_energy[5]);
+  for (int c = 0; c < 50; ++c) s.cycle();
+  double sum = 0;
+  for (size_t e = 0; e < b.size(); ++e) sum += b.hourglass_energy[e];
+  const double part = s.state().part_hourglass.at(0);
+  ASSERT_GT(part, 0.0);
+  EXPECT_NEAR(sum, part, 1e-12 * part);
 }

@@ -333,6 +333,19 @@ TEST(MassScaling, HeldStepKeepsTheEnergyOfAFreeVibration) {
   EXPECT_GT(strain, 0.1);  // it does vibrate
 }
 
+// The shell's hourglass energy per element (the field output) is the work of its hourglass
+// forces: for the one vibrating quad, all of its part's, and not nothing (a quad with in-plane
+// velocities of about 1 m/s deforms in its hourglass modes too).
+TEST(ShellDynamics, HourglassEnergyPerElementIsThePartsForOneQuad) {
+  VibratingQuad q(0, 0.01);
+  for (int c = 0; c < 200; ++c) q.solver->cycle();
+  const State& st = q.solver->state();
+  ASSERT_EQ(st.shell_blocks.size(), 1u);
+  const double part = st.part_hourglass.at(st.shell_blocks[0].part);
+  EXPECT_NE(part, 0.0);
+  EXPECT_EQ(st.shell_blocks[0].hourglass_energy.at(0), part);
+}
+
 // Without mass scaling the step is held within a band of the estimate (Controls::timestep_hold):
 // the lid quad at its own step keeps its energy held and gains it when the step follows the
 // estimate every cycle (hold 0, the step of most explicit codes). Measured over 72,000 cycles:
