@@ -309,10 +309,21 @@ void ResultWriter::write_summary(const Model& m, const State& s, const std::stri
   nlohmann::json parts = nlohmann::json::array();
   for (const auto& p : m.parts) {
     size_t ne = 0;
-    for (const auto& b : s.hex_blocks)
-      if (m.parts[b.part].id == p.id) ne += b.size();
-    for (const auto& b : s.shell_blocks)
-      if (m.parts[b.part].id == p.id) ne += b.size();
+    // The element with the most hourglass energy: where a part's share comes from, without the
+    // field states.
+    int64_t top_id = -1;
+    double top = 0;
+    auto scan = [&](const auto& b) {
+      if (m.parts[b.part].id != p.id) return;
+      ne += b.size();
+      for (size_t e = 0; e < b.size(); ++e)
+        if (b.hourglass_energy[e] > top) {
+          top = b.hourglass_energy[e];
+          top_id = b.elem_id[e];
+        }
+    };
+    for (const auto& b : s.hex_blocks) scan(b);
+    for (const auto& b : s.shell_blocks) scan(b);
     nlohmann::json pj = {
         {"id", p.id}, {"name", p.name}, {"material", p.material_id}, {"elements", ne}};
     const size_t pi = static_cast<size_t>(&p - m.parts.data());
@@ -322,6 +333,7 @@ void ResultWriter::write_summary(const Model& m, const State& s, const std::stri
       pj["hourglass_energy_J"] = he;
       if (ie > 0) pj["hourglass_ratio"] = he / ie;
     }
+    if (top_id >= 0) pj["hourglass_top_element"] = {{"id", top_id}, {"hourglass_energy_J", top}};
     parts.push_back(pj);
   }
   j["parts"] = parts;

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "engine/solver.hpp"
+#include "io/result_writer.hpp"
 #include "model_builder.hpp"
 
 using namespace legsim;
@@ -132,11 +134,10 @@ TEST(Dynamics, BarOnRigidWallConservesMomentumWithWallImpulse) {
   EXPECT_NEAR(s.state().energy.ratio(), 1.0, 0.02);
 }
 
-// The per-element hourglass energy (the field output) is where the hourglass work was done: a
-// bar of six hexahedra whose last element starts in its xi-eta hourglass mode (z velocity of sign
-// (x - xc)(y - yc) on its eight nodes) has it in that element and none in the first, which no
-// force has reached after two cycles; summed over the part, it is the part's hourglass energy.
-TEST(Dynamics, HourglassEnergyPerElementIsWhereTheModeIs) {
+// A bar of six hexahedra whose last element starts in its xi-eta hourglass mode (z velocity of
+// sign (x - xc)(y - yc) on its eight nodes), with the stiffness form.
+namespace {
+Model bar_with_hourglass_mode() {
   const double L = 0.06, a = 0.01;
   Model m = test::box_model({L, a, a}, 6, 1, 1, 1e7, 0.3, 1000);
   const double xc = L - a / 2, yc = a / 2;
@@ -149,6 +150,15 @@ TEST(Dynamics, HourglassEnergyPerElementIsWhereTheModeIs) {
   }
   m.controls.hourglass = {HourglassForm::stiffness, 0.1};
   m.finalize();
+  return m;
+}
+}  // namespace
+
+// The per-element hourglass energy (the field output) is where the hourglass work was done: in
+// the bar's last element, and none in the first, which no force has reached after two cycles;
+// summed over the part, it is the part's hourglass energy.
+TEST(Dynamics, HourglassEnergyPerElementIsWhereTheModeIs) {
+  const Model m = bar_with_hourglass_mode();
   Solver s(m);
   s.cycle();
   s.cycle();
@@ -163,4 +173,27 @@ TEST(Dynamics, HourglassEnergyPerElementIsWhereTheModeIs) {
   const double part = s.state().part_hourglass.at(0);
   ASSERT_GT(part, 0.0);
   EXPECT_NEAR(sum, part, 1e-12 * part);
+}
+
+// summary.json names each part's element with the most hourglass energy and gives its share.
+TEST(Dynamics, SummaryNamesThePartsTopHourglassElement) {
+  Model m = bar_with_hourglass_mode();
+  m.controls.end_time = 2e-3;
+  Solver s(m);
+  WriterOptions o;
+  o.out_dir = (std::filesystem::path(::testing::TempDir()) / "legsim_hourglass_top").string();
+  o.quiet = true;
+  ResultWriter w(o);
+  s.run({}, w);
+  const HexBlock& b = s.state().hex_blocks.at(0);
+  size_t top = 0;
+  for (size_t e = 1; e < b.size(); ++e)
+    if (b.hourglass_energy[e] > b.hourglass_energy[top]) top = e;
+  ASSERT_GT(b.hourglass_energy[top], 0.0);
+  const auto& p = w.summary().at("parts").at(0);
+  EXPECT_EQ(p.at("hourglass_top_element").at("id").get<int64_t>(), b.elem_id[top]);
+  EXPECT_EQ(p.at("hourglass_top_element").at("hourglass_energy_J").get<double>(),
+            b.hourglass_energy[top]);
+  EXPECT_LT(p.at("hourglass_top_element").at("hourglass_energy_J").get<double>(),
+            p.at("hourglass_energy_J").get<double>());
 }
