@@ -544,8 +544,8 @@ LegHandles build_leg(Model& m, const LegOptions& opt) {
   h.data = load_data("leg-model.yaml", opt.data_overrides);
   define_materials(m, h, ap);
   tune_masses(m, h);
-  // The soft tissue's hourglass control: the stiffness form with a small coefficient (crash
-  // practice for soft foams); the viscous default took 40 % of the internal energy in trl-toe-4.
+  // The soft tissue's hourglass control: the stiffness form with the data's coefficient; the
+  // viscous default took 40 % of the internal energy in trl-toe-4.
   // The bones': the data's form (the viscous default of one-point elements, or the stiffness
   // form), and the stiffness form for crushable trabecular bone, which is a foam.
   const std::string bone_hg = h.data.str("bones.hourglass.form");
