@@ -683,9 +683,12 @@ void Solver::sum_element_work() {
   double di = 0, dh = 0;
   for (auto& b : s.hex_blocks) {
     const double bi = chunked_sum(b.size(), [&](size_t e) { return b.d_internal[e]; });
-    const double bh = chunked_sum(b.size(), [&](size_t e) { return b.d_hourglass[e]; });
-    // Where the hourglass energy sits (the field output): summed per part it is matsum's figure.
-    for (size_t e = 0; e < b.size(); ++e) b.hourglass_energy[e] += b.d_hourglass[e];
+    // The same pass books each element's share (the field output; summed per part it is the
+    // part's figure): chunks own disjoint elements, so any thread count gives the same bits.
+    const double bh = chunked_sum(b.size(), [&](size_t e) {
+      b.hourglass_energy[e] += b.d_hourglass[e];
+      return b.d_hourglass[e];
+    });
     s.part_internal[b.part] += bi;
     s.part_hourglass[b.part] += bh;
     di += bi;
