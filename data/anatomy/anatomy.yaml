@@ -61,6 +61,8 @@ parameters:
   midfoot_sole_thickness: [15, mm, none, "placeholder (sole under the arch, clear of the raised tarsals)"]
   toe_sole_thickness: [20, mm, none, "placeholder (reaches the underside of the toe block)"]
   sole_min_thickness: [5, mm, none, "placeholder (thinnest flesh, at the footprint's edges)"]
+  plantar_min_layers: [3, "-", none, "placeholder (mesher): fewest hex layers through the plantar flesh at any level (two per level otherwise). With two at level 0 (the heel pad 10-20 mm per layer), trl-lateral-4 on the curved subtalar facet kept 15.5 % of its internal energy as hourglass energy, in the heel flesh under the impactor's end; with three, 7.8 % (docs/validation.md)"]
+  plantar_smoothing: [8, "-", none, "placeholder (mesher): Jacobi steps on the free plantar tops at level 0 (times 4 per level: the same diffusion length); with 4, the heel cup beside the calcaneus's front kept 1-3 tops past the 15 deg warping limit on male50 and male95 level 0 with the curved subtalar facet"]
   dorsal_soft_tissue_thickness: [5, mm, none, "placeholder (dorsal skin and soft tissue over the tarsals, metatarsals and toes, a few mm; reference/anatomy.md gives no value)"]
   dorsal_envelope_slope: [0.5, "-", none, "placeholder (mesher): steepest underside of the dorsal flesh beside the bones, where it comes down to the plantar flesh"]
   dorsal_bone_slope: [0.5, "-", none, "placeholder (mesher): steepest dorsal underside between two columns over a bone; 1.2 would follow the metatarsal tops (descending at about 0.8) but warped 2-4 times as many elements (measured before the flesh untwist)"]
@@ -87,13 +89,14 @@ parameters:
   # The facet can be a convex ridge on the calcaneus, the talus concave on it at the gap. The flat
   # plane lets the talus spin and slide medially on the calcaneus (docs/validation.md,
   # Calibration); the ridge resists that.
-  subtalar_facet_bend: [0, deg, none, "legsim default 0: a flat plane, on which the model is calibrated. Anatomical value about 40 (Foot Ankle Int 1996;17(12):751-757, Components of the posterior calcaneal facet: its posteromedial portion lies almost in the transverse plane, at about 40 deg to its anterolateral portion), spread evenly over the talus's breadth at the ankle axis; 40 with the tarsal cortex at 0.35 mm (talus_cortical.thickness, calcaneus_cortical.thickness) meets both calibration tests at level 0 within 1 %, and with the 0.5 mm cortex uva-5d's level 1 lies 10 % above level 0 against 72 % on the flat plane (docs/validation.md, A curved subtalar facet). The crest runs along the foot's long axis: along the subtalar axis, 23 deg medial of it in plan (Inman 1976), the generated talus's head would hang 9 mm low laterally"]
+  subtalar_facet_bend: [40, deg, none, "anatomical value, Foot Ankle Int 1996;17(12):751-757 (Components of the posterior calcaneal facet): its posteromedial portion lies almost in the transverse plane, at about 40 deg to its anterolateral portion; spread evenly over the talus's breadth at the ankle axis. 0 gives a flat plane, on which the talus spins out at level 0 but not at level 1 (uva-5d 72 % apart; docs/validation.md, Where uva-5d's levels part). The crest runs along the foot's long axis: along the subtalar axis, 23 deg medial of it in plan (Inman 1976), the generated talus's head would hang 9 mm low laterally"]
   # --- calcaneus ---
   calcaneus_length: [77, mm, foot_length, "OpenSim gait2392 foot.vtp: posterior-most point 9.8 mm behind the calcaneus frame to the cuboid step at about 67 mm"]
   calcaneus_height: [49, mm, foot_height, "OpenSim gait2392 foot.vtp: 48.9 mm at 16-24 mm (z -39.1 to +9.8 mm)"]
   calcaneus_width: [41, mm, foot_breadth, "OpenSim gait2392 foot.vtp: 40.9 mm at 20-28 mm (y -26.1 to +14.8 mm)"]
   sustentaculum_projection: [9, mm, foot_height, "OpenSim gait2392 foot.vtp: medial edge y = -29.8 mm 30-50 mm anterior of the frame origin in the upper third, against -22 to -24 mm below it; scales with the calcaneus height (foot height)"]
   calcaneus_plantar_fillet: [3, mm, foot_height, "placeholder (mesher): the plantar face turns up into the sides over a C1 fillet this wide in the section's height (a crease there, running across the flesh grid, twisted the flesh tops on it to 34 deg warping; 4 mm reached the middle of the heel-pad face)"]
+  calcaneus_facet_rim_fillet: [1, mm, foot_height, "placeholder (mesher): the subtalar facet's cut meets the calcaneus's sides over a C1 fillet this wide, below the cut (away from the talus)"]
   sustentaculum_core_shift: [0.3, "-", none, "placeholder (mesher): fraction of the shelf projection by which the calcaneus O-grid core moves medially under the shelf, so the ring layers there stay within the 60 deg skew limit"]
   # --- forefoot bones (OpenSim gait2392 foot.vtp, read in its calcaneus frame, whose posterior-most
   # calcaneus point is 9.8 mm behind its origin: x values below are from that point) ---
@@ -158,11 +161,12 @@ parts:
   # The thesis's talus and calcaneus were shells alone, 3 mm thick (Table C.4): the shell stood
   # for the whole bone. Here a crushable trabecular core fills them (data/legmodel/leg-model.yaml,
   # bones.trabecular), and the shell is the cortex over it: the thin tarsal cortex, its thickness
-  # calibrated on the calibration test UVa 5d (0.5 mm: peak tibia_Fz 5029 N CFC 600 against
-  # 4800 N; 1 mm: 6776 N; 3 mm: the foot never collapsed and the force reached 10.9 kN).
-  talus_cortical: {thickness: 0.5, density: 2000, target_mass: 68.4, source: "thickness: calibrated on UVa 5d (thesis Table C.4: 3.0 for shell-only bones); density, mass: thesis Table C.4"}
+  # calibrated on the calibration test UVa 5d. On the curved subtalar facet (level 0, CFC 600,
+  # against 4800 N): 0.15 mm, 4582 N; 0.25 mm, 5224 N. On the flat facet of earlier stops: 0.5
+  # mm, 5029 N; 1 mm, 6776 N; 3 mm, the foot never collapsed and the force reached 10.9 kN.
+  talus_cortical: {thickness: 0.15, density: 2000, target_mass: 68.4, source: "thickness: calibrated on UVa 5d at level 0 with the curved subtalar facet, an effective value under the anatomical few tenths of a millimetre (0.5 on the flat facet; thesis Table C.4: 3.0 for shell-only bones; docs/validation.md, Calibration); density, mass: thesis Table C.4"}
   talus_trabecular: {density: 1100, source: "placeholder (thesis had no trabecular talus; femur value)"}
-  calcaneus_cortical: {thickness: 0.5, density: 4000, target_mass: 128.3, source: "thickness: calibrated on UVa 5d (as the talus); density, mass: thesis Table C.4"}
+  calcaneus_cortical: {thickness: 0.15, density: 4000, target_mass: 128.3, source: "thickness: calibrated on UVa 5d at level 0 (as the talus); density, mass: thesis Table C.4"}
   calcaneus_trabecular: {density: 1100, source: "placeholder (thesis had no trabecular calcaneus; femur value)"}
   plantar_tissue: {density: 1630, source: "thesis, model-spec section 7"}
   tarsals_rigid: {thickness: 1.0, density: 0, source: "rigid body: mass from thesis Table C.2; thickness placeholder"}

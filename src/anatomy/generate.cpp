@@ -63,6 +63,11 @@ double fillet_min(double a, double b, double w) {
   return t >= w ? b : a - fillet_ramp(t, w);
 }
 
+// max(a, b) rounded the same way: at or above both, a exactly where it is beyond b by w or more.
+double fillet_max(double a, double b, double w) {
+  return b + fillet_ramp(a - b, w);
+}
+
 // A concave articular lid (nodes on radius rt about an axis or centre) has facets whose centres
 // lie inside rt by their chord sag, closer to the convex partner than the gap. Pushing each node
 // out by the largest sag of its faces puts the facets, not only the nodes, at the gap, at every
@@ -110,15 +115,26 @@ struct Frame {
   // Subtalar facet: the talus's plantar face is a cylinder of radius st_R about an x-parallel
   // axis st_R below its crest (at y = 0, z = z_tb); the calcaneus's top the concentric one at the
   // gap, so the gap is exact. Beyond st_ycap (clear of the talus) the calcaneus's top eases to
-  // level over st_ease instead of falling on (the sustentaculum stays a shelf). st_R = 0: a flat
-  // plane. The facet's z at y, `offset` below the talus's:
-  double subtalar_z(double y, double offset) const {
+  // level over st_ease instead of falling on (the sustentaculum stays a shelf). The cylinder is
+  // the posterior facet, under the talar body: from st_x0 to st_x1 it fades to the plane under the
+  // neck and head (the head is convex, on the navicular; grooved, its end section hung 1.4 mm
+  // lower and the tarsal body holding it grew by as much). st_R = 0: a flat plane. The facet's z
+  // at (x, y), `offset` below the talus's:
+  double subtalar_z(double x, double y, double offset) const {
     if (st_R <= 0) return z_tb + offset;
     const double r = st_R - offset;
     const double de = offset > 0 ? std::min(st_ycap, 0.9 * r) : 0.95 * r;
-    return z_tb + offset + r - arc_eased(std::min(std::abs(y), 0.99 * r), r, de, st_ease);
+    const double keep = 1 - smoothstep((x - st_x0) / (st_x1 - st_x0));
+    return z_tb + offset + keep * (r - arc_eased(std::min(std::abs(y), 0.99 * r), r, de, st_ease));
   }
-  double st_R = 0, st_ycap = 0, st_ease = 0;
+  // The calcaneus's top over the fade: the talus's plantar face slopes along x there, so the
+  // vertical offset that keeps the gap normal to it is the gap over the slope's cosine.
+  double subtalar_top(double x, double y, double gap) const {
+    constexpr double h = 1e-4;
+    const double sx = (subtalar_z(x + h, y, 0.0) - subtalar_z(x - h, y, 0.0)) / (2 * h);
+    return subtalar_z(x, y, gap) + gap * (std::sqrt(1 + sx * sx) - 1);
+  }
+  double st_R = 0, st_ycap = 0, st_ease = 0, st_x0 = 0, st_x1 = 0;
 };
 
 // An attachment's weights over the surface nodes around the target t. The patch: the nodes within
@@ -297,6 +313,9 @@ void Generator::frame() {
     f.st_ycap = std::max(f.st_ycap, std::abs(uc) + talus_half_width(x) + 0.002);
   }
   f.st_ease = 0.25 * f.st_ycap;
+  // The posterior facet ends with the trochlea; the fade spans the talar neck.
+  f.st_x0 = f.x_a + 0.5 * P("trochlea_length");
+  f.st_x1 = f.st_x0 + 0.3 * P("talus_length");
 }
 
 // Neck and head turn medially (OpenSim talus: the head's lateral edge retreats, its medial edge
@@ -339,10 +358,10 @@ Bone Generator::talus() {
   };
   // On a ridge the plantar face hangs below the crest towards the sides; the box reaches the lower
   // of its two side drops so that the outline's overshoot meets the cut.
-  auto bottom = [=](double y) { return f.subtalar_z(y, 0.0); };
+  auto bottom = [=](double x, double y) { return f.subtalar_z(x, y, 0.0); };
   auto box = [=, this](double tau) {
     const double x = x0 + tau * L, uc = talus_centre_y(tau), a = half_width(x);
-    const double zb = std::max(bottom(uc - a), bottom(uc + a));
+    const double zb = std::max(bottom(x, uc - a), bottom(x, uc + a));
     return SectionBox{uc, 0.5 * (top(x) + zb), a, 0.5 * (zb - top(x))};
   };
   s.box = box;
@@ -352,7 +371,7 @@ Bone Generator::talus() {
     auto o = superellipse(bx.a, bx.b * over, 3.0, th);
     return std::array<double, 2>{bx.uc + o[0], bx.vc + o[1]};
   };
-  auto hook = [=](double& u, double& v, double w) { v = std::clamp(v, top(w), bottom(u)); };
+  auto hook = [=](double& u, double& v, double w) { v = std::clamp(v, top(w), bottom(w, u)); };
   s.hook = hook;
   // The section's box down to the crest, as on a flat facet: the end caps are shaped on it (the
   // ridge's lower sides would drop the head and bring the socket's rim under the crest closer
@@ -360,8 +379,8 @@ Bone Generator::talus() {
   auto crest_box = [=](double tau) {
     SectionBox bx = box(tau);
     const double x = x0 + tau * L;
-    bx.vc = 0.5 * (top(x) + bottom(bx.uc));
-    bx.b = 0.5 * (bottom(bx.uc) - top(x));
+    bx.vc = 0.5 * (top(x) + bottom(x, bx.uc));
+    bx.b = 0.5 * (bottom(x, bx.uc) - top(x));
     return bx;
   };
   // Spherical head: its centre sits behind the anterior end so that the whole end section lies
@@ -434,7 +453,7 @@ Bone Generator::calcaneus() {
   const Frame f = f_;
   const double gap = P("gap_calcaneus_talus");
   auto top_at = [=](double x, double y) {
-    return top(x) + smoothstep((x / L - 0.12) / 0.18) * (f.subtalar_z(y, gap) - zct);
+    return top(x) + smoothstep((x / L - 0.12) / 0.18) * (f.subtalar_top(x, y, gap) - zct);
   };
   // Sustentaculum tali: a shelf projecting medially (-y) from the upper medial corner under the
   // talar neck (middle facet), over tau 0.45-0.8.
@@ -463,10 +482,12 @@ Bone Generator::calcaneus() {
   };
   // The plantar face turns up into the sides over a quadratic fillet (C1, inside both the flat
   // face and the outline, equal to them outside the band): the flesh tops follow this face, and
-  // a crease running across their plan grid twists them. The subtalar ridge keeps its sharp cut.
-  const double eps = P("calcaneus_plantar_fillet");
+  // a crease running across their plan grid twists them. The top cut meets the sides over a
+  // narrower fillet, below the cut (away from the talus): on the ridge its rim runs obliquely
+  // across the section grid, and a sharp one warped female05 level-2 shells to 17 deg.
+  const double eps = P("calcaneus_plantar_fillet"), eps_top = P("calcaneus_facet_rim_fillet");
   s.hook = [=](double& u, double& v, double w) {
-    v = std::max(fillet_min(v, bottom(w), eps), top_at(w, u));
+    v = fillet_max(fillet_min(v, bottom(w), eps), top_at(w, u), eps_top);
   };
   const SectionBox b0 = box(0.0);
   s.lid0 = [=](double u, double v) {
@@ -963,11 +984,13 @@ void Generator::flesh(double x_mid_end, double x_fore, double x_toes) {
   sp.slope = 0.5;
   sp.min_height = P("sole_min_thickness");
   sp.contact_tol = 0.001;
-  sp.smoothing = 4 * r_ * r_;  // same diffusion length at every level
+  sp.smoothing = static_cast<int>(P("plantar_smoothing")) * r_ * r_;  // same diffusion length
   sp.top_max_move = P("flesh_top_max_move");
   sp.nx = 48 * r_;
   sp.ny = 16 * r_;
-  sp.nz = 2 * r_;
+  // Layers through the plantar flesh: two per level, but never fewer than the data's minimum, so
+  // that the heel pad keeps a few one-point hexes through its depth where an edge presses into it.
+  sp.nz = std::max(2 * r_, static_cast<int>(P("plantar_min_layers")));
   // Dorsal flesh from just in front of the tibia and fibula (its columns must not pass under
   // them) to the toe tip.
   double x_leg = -1e9;

@@ -413,9 +413,10 @@ TEST(AnatomyBones, CalcaneusDimensionsAndSustentaculum) {
 }
 
 // The calcaneus's subtalar articular faces within 10 mm of the crest (y = 0; inside the talus's
-// breadth, clear of the bone's rounded edges): each face's centre y and its tilt about the x
-// axis (rad, from the outward normal; + lateral).
-std::vector<std::pair<double, double>> subtalar_tilts(const LegMesh& m) {
+// breadth, clear of the bone's rounded edges) whose centres lie between x0 and x1: each face's
+// centre y and its tilt about the x axis (rad, from the outward normal; + lateral).
+std::vector<std::pair<double, double>> subtalar_tilts(const LegMesh& m, double x0 = -1,
+                                                      double x1 = 1) {
   const SegmentSet* s = m.find_segment_set("articular_calcaneus_talus_on_calcaneus");
   EXPECT_NE(s, nullptr);
   std::vector<std::pair<double, double>> out;
@@ -423,30 +424,81 @@ std::vector<std::pair<double, double>> subtalar_tilts(const LegMesh& m) {
   for (const auto& f : s->faces) {
     const Vec3 c = 0.25 * (m.node(f[0]) + m.node(f[1]) + m.node(f[2]) + m.node(f[3]));
     const Vec3 n = cross(m.node(f[2]) - m.node(f[0]), m.node(f[3]) - m.node(f[1]));
-    if (std::abs(c.y) > 0.010 || n.z > -0.5 * norm(n)) continue;
+    if (std::abs(c.y) > 0.010 || n.z > -0.5 * norm(n) || c.x < x0 || c.x > x1) continue;
     out.push_back({c.y, std::atan2(n.y, -n.z)});
   }
   return out;
 }
 
-TEST(AnatomySubtalar, DefaultFacetIsThePlaneTheModelIsCalibratedOn) {
-  const auto tilts = subtalar_tilts(leg("male50", 1));
+// The posterior facet ends with the trochlea, and the ridge has faded to the plane over the next
+// 0.3 talus lengths (anatomy/generate.cpp, Frame::subtalar_z).
+double facet_end_x(const AnatomyParams& p) {
+  return p.get("ankle_axis_x") + 0.5 * p.get("trochlea_length");
+}
+double fade_end_x(const AnatomyParams& p) {
+  return facet_end_x(p) + 0.3 * p.get("talus_length");
+}
+
+TEST(AnatomySubtalar, DefaultFacetIsTheRidgeTheModelIsCalibratedOn) {
+  // anatomy.yaml: the default bend is the anatomical 40 deg (the radius test below) under the
+  // talar body, fading towards the plane under the neck and head, which are convex (on the
+  // navicular); the flat plane everywhere is the option `subtalar_facet_bend: 0`. A default
+  // reverted to the plane fails the first loop, a ridge run on under the neck the second, an
+  // option that no longer flattens the facet the third.
+  const AnatomyParams& p = params("male50");
+  const LegMesh& m = leg("male50", 1);
+  int bent = 0;
+  for (const auto& [y, t] : subtalar_tilts(m, -1, facet_end_x(p)))
+    if (std::abs(y) > 0.004) {
+      EXPECT_GT(std::abs(t), 0.05) << "face at y = " << y;
+      ++bent;
+    }
+  EXPECT_GT(bent, 4);
+  // In front of 0.6 of the fade (the calcaneus ends inside it), a face keeps at most a third of
+  // the ridge's tilt (1 - smoothstep(0.6) = 0.35), which is at least |y| / 55 mm.
+  const double x_front = facet_end_x(p) + 0.6 * (fade_end_x(p) - facet_end_x(p));
+  int front = 0;
+  for (const auto& [y, t] : subtalar_tilts(m, x_front)) {
+    if (std::abs(y) < 0.002) continue;
+    EXPECT_LT(std::abs(t), 0.36 * std::abs(y) / 0.038) << "under the neck, face at y = " << y;
+    ++front;
+  }
+  EXPECT_GT(front, 2);
+  const AnatomyParams flat = load_anatomy_params("male50", {{"subtalar_facet_bend", 0.0}});
+  const auto tilts = subtalar_tilts(generate_leg(flat, Side::right, 1));
   EXPECT_GT(tilts.size(), 20u);
-  for (const auto& [y, t] : tilts) EXPECT_LT(std::abs(t), 1e-6) << "face at y = " << y;
+  for (const auto& [y, t] : tilts) EXPECT_LT(std::abs(t), 1e-6) << "flat, face at y = " << y;
+}
+
+TEST(AnatomyPlantar, LayersThroughTheFleshNeverFewerThanTheMinimum) {
+  // The plantar flesh is a 48 x 16 column grid at level 0, twice as fine per level, with two hex
+  // layers per level but never fewer than anatomy.yaml's plantar_min_layers (3): three at level
+  // 0, four at level 1. The dorsal flesh is not counted.
+  auto plantar = [](const LegMesh& m) {
+    int n = 0;
+    for (std::size_t e = 0; e < m.hexes.size(); ++e)
+      n += m.parts[m.hex_part[e]].name == "plantar_tissue" && m.hex_region[e] > 0 &&
+           m.regions[m.hex_region[e] - 1].name != "dorsum";
+    return n;
+  };
+  EXPECT_EQ(plantar(leg("male50", 0)), 48 * 16 * 3);
+  EXPECT_EQ(plantar(leg("male50", 1)), 96 * 32 * 4);
+  const AnatomyParams two = load_anatomy_params("male50", {{"plantar_min_layers", 2.0}});
+  EXPECT_EQ(plantar(generate_leg(two, Side::right, 0)), 48 * 16 * 2);
 }
 
 TEST(AnatomySubtalar, RidgeIsACylinderFromItsBendAndKeepsTheGap) {
   // Foot Ankle Int 1996;17:751-757 (data/anatomy/anatomy.yaml): the posterior calcaneal facet's
   // two portions meet at about 40 deg. Spread over the talus's breadth at the ankle axis (32 mm
   // on male50), the facet is a cylinder about an x-parallel axis of radius 32 mm / 40 deg, about
-  // 45 mm: each face tilts by asin(y / R). A flat facet (tilt 0) or a bend in the wrong sense
-  // (the crest a groove) fails.
+  // 45 mm: each face of the posterior facet tilts by asin(y / R). A flat facet (tilt 0) or a bend
+  // in the wrong sense (the crest a groove) fails.
   const AnatomyParams p = load_anatomy_params("male50", {{"subtalar_facet_bend", 40.0}});
   for (int level : {0, 1}) {
     const LegMesh m = generate_leg(p, Side::right, level);
     const std::string what = "level " + std::to_string(level);
     int n = 0;
-    for (const auto& [y, t] : subtalar_tilts(m)) {
+    for (const auto& [y, t] : subtalar_tilts(m, -1, facet_end_x(p))) {
       if (std::abs(y) < 0.002) continue;
       const double r = y / std::sin(t);
       EXPECT_GT(r, 0.038) << what << ", face at y = " << y;

@@ -187,7 +187,7 @@ TEST(LegModel, ScenarioSetsThePartThicknessOfTheAnatomy) {
           controls,
       "test:part-override");
   EXPECT_NEAR(thickness(m, "talus_cortical"), 0.35e-3, 1e-15);
-  EXPECT_NEAR(thickness(m, "calcaneus_cortical"), 0.5e-3, 1e-15);
+  EXPECT_NEAR(thickness(m, "calcaneus_cortical"), 0.15e-3, 1e-15);  // the data file's
   try {
     load_scenario_text("version: 1\nleg_model: {anatomy: {talus_cortical.thick: 1}}\n" + controls,
                        "test:part-override-bad");
