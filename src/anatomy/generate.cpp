@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <string>
 
 #include "anatomy/body.hpp"
 #include "anatomy/flesh.hpp"
@@ -128,7 +129,9 @@ struct Frame {
     return z_tb + offset + keep * (r - arc_eased(std::min(std::abs(y), 0.99 * r), r, de, st_ease));
   }
   // The calcaneus's top over the fade: the talus's plantar face slopes along x there, so the
-  // vertical offset that keeps the gap normal to it is the gap over the slope's cosine.
+  // vertical offset that keeps the gap normal to it is the gap over the slope's cosine (a
+  // first-order correction of at most 0.03 mm; level 1's smallest distance in the fade, 0.94 mm,
+  // is not this slope's).
   double subtalar_top(double x, double y, double gap) const {
     constexpr double h = 1e-4;
     const double sx = (subtalar_z(x + h, y, 0.0) - subtalar_z(x - h, y, 0.0)) / (2 * h);
@@ -257,6 +260,14 @@ class Generator {
 
  private:
   double P(const char* n) const { return p_.get(n); }
+  // A count from the data (layers, smoothing steps): a cast would truncate 2.5 to 2 unseen.
+  int count(const char* n) const {
+    const double v = P(n);
+    if (!(v >= 0 && v <= 1e6) || v != std::floor(v))
+      throw InputError(std::string("anatomy data: ") + n + " must be a whole number >= 0, got " +
+                       std::to_string(v));
+    return static_cast<int>(v);
+  }
   double S(const char* g) const { return p_.scale.at(g); }
   void frame();
   Bone talus();
@@ -984,13 +995,13 @@ void Generator::flesh(double x_mid_end, double x_fore, double x_toes) {
   sp.slope = 0.5;
   sp.min_height = P("sole_min_thickness");
   sp.contact_tol = 0.001;
-  sp.smoothing = static_cast<int>(P("plantar_smoothing")) * r_ * r_;  // same diffusion length
+  sp.smoothing = count("plantar_smoothing") * r_ * r_;  // same diffusion length
   sp.top_max_move = P("flesh_top_max_move");
   sp.nx = 48 * r_;
   sp.ny = 16 * r_;
   // Layers through the plantar flesh: two per level, but never fewer than the data's minimum, so
   // that the heel pad keeps a few one-point hexes through its depth where an edge presses into it.
-  sp.nz = std::max(2 * r_, static_cast<int>(P("plantar_min_layers")));
+  sp.nz = std::max(2 * r_, count("plantar_min_layers"));
   // Dorsal flesh from just in front of the tibia and fibula (its columns must not pass under
   // them) to the toe tip.
   double x_leg = -1e9;
@@ -1001,7 +1012,7 @@ void Generator::flesh(double x_mid_end, double x_fore, double x_toes) {
   sp.dorsal_slope = P("dorsal_envelope_slope");
   sp.dorsal_bone_slope = P("dorsal_bone_slope");
   sp.nz_dorsal = r_;
-  sp.dorsal_smoothing = static_cast<int>(P("dorsal_smoothing")) * r_ * r_;
+  sp.dorsal_smoothing = count("dorsal_smoothing") * r_ * r_;
   const FleshMesh fm = mesh_flesh(sp, fb);
 
   std::vector<int> g(fm.nodes.size());

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
 
 #include "anatomy/geometry.hpp"
 #include "anatomy/quality.hpp"
 #include "common.hpp"
+#include "core/error.hpp"
 
 namespace legsim::anatomy {
 namespace {
@@ -485,6 +487,14 @@ TEST(AnatomyPlantar, LayersThroughTheFleshNeverFewerThanTheMinimum) {
   EXPECT_EQ(plantar(leg("male50", 1)), 96 * 32 * 4);
   const AnatomyParams two = load_anatomy_params("male50", {{"plantar_min_layers", 2.0}});
   EXPECT_EQ(plantar(generate_leg(two, Side::right, 0)), 48 * 16 * 2);
+  // A count that is not whole is bad input, named, not truncated.
+  const AnatomyParams half = load_anatomy_params("male50", {{"plantar_min_layers", 2.5}});
+  try {
+    generate_leg(half, Side::right, 0);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plantar_min_layers"), std::string::npos) << e.what();
+  }
 }
 
 TEST(AnatomySubtalar, RidgeIsACylinderFromItsBendAndKeepsTheGap) {
