@@ -184,10 +184,12 @@ plantar_tissue:
   # control on the loading tangent (fe/foam.hpp); 2, fully integrated (2x2x2 Gauss points,
   # fe/foam_full.cpp: no hourglass modes, the coefficient below is then unused).
   element_formulation: {value: 1, source: "thesis: one-point hexahedra (legsim option: 2)"}
-  # QM 0.1, LS-DYNA's default (values above 0.15 may go unstable: ANSYS LS-DYNA command manual,
-  # EDHGLS). At 0.05 trl-lateral-4 (level 0) kept 13.5 % of its internal energy as hourglass
-  # energy, in the heel flesh under the impactor's end; at 0.1, 8.2 % (docs/validation.md).
-  hourglass_coefficient: {value: 0.1, source: "LS-DYNA default QM (ANSYS LS-DYNA EDHGLS: 0.1, above 0.15 unstable); 0.05 before, see docs/validation.md"}
+  # QM 0.15, the top of the range LS-DYNA allows the stiffness forms (ANSYS LS-DYNA command
+  # manual, EDHGLS: default 0.1, above 0.15 may go unstable). The heel flesh under the TRL
+  # impactor's end is where one-point hexahedra fold: trl-lateral-4 (level 0) kept 13.5 % of its
+  # internal energy as hourglass energy at 0.05, 10.2 % at 0.1 and 7.0 % at 0.15 on the curved
+  # subtalar facet; uva-5d's peak moved 2 % from 0.1 to 0.15 (docs/validation.md).
+  hourglass_coefficient: {value: 0.15, source: "ANSYS LS-DYNA EDHGLS: QM up to 0.15 for the stiffness forms; 0.1 before, see docs/validation.md"}
 
 contacts:
   # law: soft (LS-DYNA SOFT = 1: k = 0.1 m / dt0^2 per node) or thesis (the MADYMO law below,

@@ -62,6 +62,53 @@ double theta_of(int n, int p) {
   return -0.25 * kPi + 2.0 * kPi * p / (4.0 * n);
 }
 
+// Outline direction of the parametric angle phi (that of an ellipse with the box's aspect).
+double direction_of(const SectionBox& bx, double phi) {
+  return std::atan2(bx.b * std::sin(phi), bx.a * std::cos(phi));
+}
+
+// Whether the hook moves the outline point at phi of the section at tau.
+bool hooked(const BodySpec& s, double tau, double phi, double fac) {
+  const SectionBox bx = s.box(tau);
+  const double th = direction_of(bx, phi);
+  auto o = s.outline(tau, th);
+  const double u = bx.uc + fac * (o[0] - bx.uc), v = bx.vc + fac * (o[1] - bx.vc);
+  const auto h = outer_uvw(s, tau, th, fac);
+  return std::abs(h[0] - u) + std::abs(h[1] - v) > 1e-9;
+}
+
+// The parametric angle of node p of 4n: uniform, or in an edge quarter with nodes moved to the
+// hooked span's edges (bisection on where the hook starts to move the outline by more than 1e-9,
+// 40 halvings).
+double node_phi(const BodySpec& s, double tau, int n, int p, double fac) {
+  const double phi = theta_of(n, p);
+  const int quarter = p / n;
+  if (n % 4 != 0 || !(s.edge_quarters & (1u << quarter))) return phi;
+  const double q0 = theta_of(n, quarter * n), span = 0.5 * kPi;
+  auto at = [&](double f) { return q0 + f * span; };
+  auto edge = [&](double inside, double outside) {
+    if (!hooked(s, tau, at(inside), fac) || hooked(s, tau, at(outside), fac)) return -1.0;
+    for (int i = 0; i < 40; ++i) {
+      const double mid = 0.5 * (inside + outside);
+      (hooked(s, tau, at(mid), fac) ? inside : outside) = mid;
+    }
+    return inside;  // on the hooked side: the edge node lies on the face
+  };
+  // Edges between the quarter's ends and its middle; none (uniform) unless the middle is hooked
+  // and each edge lies short of the node a quarter of the way in from its end.
+  const double e0 = edge(0.5, 0.0), e1 = edge(0.5, 1.0);
+  if (!(e0 > 0 && e0 < 0.25 && e1 > 0.75 && e1 < 1)) return phi;
+  const double f = static_cast<double>(p % n) / n;
+  double g;
+  if (f <= 0.25)
+    g = e0 * f / 0.25;
+  else if (f <= 0.75)
+    g = e0 + (e1 - e0) * (f - 0.25) / 0.5;
+  else
+    g = e1 + (1 - e1) * (f - 0.75) / 0.25;
+  return at(g);
+}
+
 }  // namespace
 
 std::array<double, 2> superellipse(double a, double b, double p, double theta) {
@@ -125,8 +172,7 @@ BodyMesh mesh_body(const BodySpec& s) {
     for (int p = 0; p < P; ++p) {
       // Outline directions follow the core box's aspect (the parametric angle of an ellipse), so
       // ring faces of an eccentric section do not shear across.
-      const double phi = theta_of(n, p);
-      const double th = std::atan2(bx.b * std::sin(phi), bx.a * std::cos(phi));
+      const double th = direction_of(bx, node_phi(s, tau, n, p, fac));
       auto o = outer_uvw(s, tau, th, fac);
       // Ring nodes are spaced in the section plane and then put on the axial (lid) function, so
       // that lid nodes lie on the lid surface rather than on chords across it.

@@ -33,6 +33,13 @@ struct BodySpec {
   // (tau, u, v) -> v offset of a core node: lets the core follow a deep surface feature (the
   // femoral notch) that the ring layers alone would have to absorb.
   std::function<double(double, double, double)> core_warp;
+  // Quarters of the outline (bit q: 0 the +e1 side, 1 +e2, 2 -e1, 3 -e2) whose span clamped by
+  // the hook (a flat or cut articular face) gets a node on each of its edges at every level: the
+  // quarter's nodes a quarter and three quarters of the way along it move to the edges, the
+  // others spread evenly on either side. With uniform angles the edge nodes fall where the level
+  // happens to put them, and the coarse face bears on less of its breadth: the level-0 talar dome
+  // on 15 of its 20 mm, the subtalar face on 14 mm against 21 at level 1. Needs 4 | n.
+  unsigned edge_quarters = 0;
 };
 
 struct BodyFace {

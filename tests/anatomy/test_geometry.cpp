@@ -497,6 +497,29 @@ TEST(AnatomyPlantar, LayersThroughTheFleshNeverFewerThanTheMinimum) {
   }
 }
 
+TEST(AnatomyTalus, DomeEdgeNodesOptionMovesOnlyTheTalusAndTakesZeroOrOne) {
+  // talus_dome_edge_nodes: 1 moves the dome's nodes onto its flat's edges (body.hpp
+  // edge_quarters, tested on an analytic prism in test_body.cpp); 0, the default, leaves the mesh
+  // as it was. Other values are bad input, named.
+  const LegMesh& off = leg("female05", 0);
+  const LegMesh on = generate_leg(load_anatomy_params("female05", {{"talus_dome_edge_nodes", 1.0}}),
+                                  Side::right, 0);
+  ASSERT_EQ(on.num_nodes(), off.num_nodes());
+  std::set<std::string> moved;
+  for (std::size_t e = 0; e < on.shells.size(); ++e)
+    for (int id : on.shells[e])
+      if (norm(on.node(id) - off.node(id)) > 1e-9) moved.insert(on.parts[on.shell_part[e]].name);
+  EXPECT_TRUE(moved.count("talus_cortical")) << "the option moved no dome node";
+  for (const auto& name : moved)
+    EXPECT_TRUE(name == "talus_cortical" || name == "tarsals_rigid") << name;
+  try {
+    generate_leg(load_anatomy_params("female05", {{"talus_dome_edge_nodes", 2.0}}), Side::right, 0);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("talus_dome_edge_nodes"), std::string::npos) << e.what();
+  }
+}
+
 TEST(AnatomySubtalar, RidgeIsACylinderFromItsBendAndKeepsTheGap) {
   // Foot Ankle Int 1996;17:751-757 (data/anatomy/anatomy.yaml): the posterior calcaneal facet's
   // two portions meet at about 40 deg. Spread over the talus's breadth at the ankle axis (32 mm
