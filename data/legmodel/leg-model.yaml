@@ -187,8 +187,9 @@ plantar_tissue:
   # QM 0.15, the top of the range LS-DYNA allows the stiffness forms (ANSYS LS-DYNA command
   # manual, EDHGLS: default 0.1, above 0.15 may go unstable). The heel flesh under the TRL
   # impactor's end is where one-point hexahedra fold: trl-lateral-4 (level 0) kept 13.5 % of its
-  # internal energy as hourglass energy at 0.05, 10.2 % at 0.1 and 7.0 % at 0.15 on the curved
-  # subtalar facet; uva-5d's peak moved 2 % from 0.1 to 0.15 (docs/validation.md).
+  # internal energy as hourglass energy at 0.05 and 8.2 % at 0.1 on the flat subtalar facet,
+  # 10.2 % at 0.1 and 7.0 % at 0.15 on the curved one; uva-5d's peak moved 2 % from 0.1 to 0.15
+  # (docs/validation.md).
   hourglass_coefficient: {value: 0.15, source: "ANSYS LS-DYNA EDHGLS: QM up to 0.15 for the stiffness forms; 0.1 before, see docs/validation.md"}
 
 contacts:
