@@ -77,36 +77,40 @@ bool hooked(const BodySpec& s, double tau, double phi, double fac) {
   return std::abs(h[0] - u) + std::abs(h[1] - v) > 1e-9;
 }
 
-// The parametric angle of node p of 4n: uniform, or in an edge quarter with nodes moved to the
-// hooked span's edges (bisection on where the hook starts to move the outline by more than 1e-9,
-// 40 halvings).
-double node_phi(const BodySpec& s, double tau, int n, int p, double fac) {
-  const double phi = theta_of(n, p);
-  const int quarter = p / n;
-  if (n % 4 != 0 || !(s.edge_quarters & (1u << quarter))) return phi;
-  const double q0 = theta_of(n, quarter * n), span = 0.5 * kPi;
-  auto at = [&](double f) { return q0 + f * span; };
+// The edges of the hooked span of an edge quarter of the section at tau, as fractions of the
+// quarter (bisection on where the hook starts to move the outline by more than 1e-9, 40
+// halvings); {-1, -1} (uniform angles) unless the middle is hooked and each edge lies short of
+// the node a quarter of the way in from its end.
+std::array<double, 2> quarter_edges(const BodySpec& s, double tau, int n, int quarter, double fac) {
+  if (n % 4 != 0 || !(s.edge_quarters & (1u << quarter))) return {-1, -1};
+  const double q0 = theta_of(n, quarter * n);
+  auto hooked_at = [&](double f) { return hooked(s, tau, q0 + f * 0.5 * kPi, fac); };
   auto edge = [&](double inside, double outside) {
-    if (!hooked(s, tau, at(inside), fac) || hooked(s, tau, at(outside), fac)) return -1.0;
+    if (!hooked_at(inside) || hooked_at(outside)) return -1.0;
     for (int i = 0; i < 40; ++i) {
       const double mid = 0.5 * (inside + outside);
-      (hooked(s, tau, at(mid), fac) ? inside : outside) = mid;
+      (hooked_at(mid) ? inside : outside) = mid;
     }
     return inside;  // on the hooked side: the edge node lies on the face
   };
-  // Edges between the quarter's ends and its middle; none (uniform) unless the middle is hooked
-  // and each edge lies short of the node a quarter of the way in from its end.
   const double e0 = edge(0.5, 0.0), e1 = edge(0.5, 1.0);
-  if (!(e0 > 0 && e0 < 0.25 && e1 > 0.75 && e1 < 1)) return phi;
+  if (!(e0 > 0 && e0 < 0.25 && e1 > 0.75 && e1 < 1)) return {-1, -1};
+  return {e0, e1};
+}
+
+// The parametric angle of node p of 4n: uniform, or, in a quarter with edges e, the nodes a
+// quarter and three quarters of the way along moved onto them and the others spread evenly.
+double node_phi(int n, int p, const std::array<double, 2>& e) {
+  if (e[0] < 0) return theta_of(n, p);
   const double f = static_cast<double>(p % n) / n;
   double g;
   if (f <= 0.25)
-    g = e0 * f / 0.25;
+    g = e[0] * f / 0.25;
   else if (f <= 0.75)
-    g = e0 + (e1 - e0) * (f - 0.25) / 0.5;
+    g = e[0] + (e[1] - e[0]) * (f - 0.25) / 0.5;
   else
-    g = e1 + (1 - e1) * (f - 0.75) / 0.25;
-  return at(g);
+    g = e[1] + (1 - e[1]) * (f - 0.75) / 0.25;
+  return theta_of(n, (p / n) * n) + g * 0.5 * kPi;
 }
 
 }  // namespace
@@ -169,10 +173,12 @@ BodyMesh mesh_body(const BodySpec& s) {
         row[core_id(i, j)] = place(s, u, v, axial(s, tau, u, v));
         on_lid(core_id(i, j), u, v);
       }
+    std::array<std::array<double, 2>, 4> edges;
+    for (int q = 0; q < 4; ++q) edges[q] = quarter_edges(s, tau, n, q, fac);
     for (int p = 0; p < P; ++p) {
       // Outline directions follow the core box's aspect (the parametric angle of an ellipse), so
       // ring faces of an eccentric section do not shear across.
-      const double th = direction_of(bx, node_phi(s, tau, n, p, fac));
+      const double th = direction_of(bx, node_phi(n, p, edges[p / n]));
       auto o = outer_uvw(s, tau, th, fac);
       // Ring nodes are spaced in the section plane and then put on the axial (lid) function, so
       // that lid nodes lie on the lid surface rather than on chords across it.
