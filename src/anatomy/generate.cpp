@@ -385,7 +385,9 @@ Bone Generator::talus() {
   auto hook = [=](double& u, double& v, double w) { v = std::clamp(v, top(w), bottom(w, u)); };
   s.hook = hook;
   const int dome_edges = count("talus_dome_edge_nodes");
-  if (dome_edges > 1) throw InputError("anatomy data: talus_dome_edge_nodes must be 0 or 1");
+  if (dome_edges > 1)
+    throw InputError("anatomy data: talus_dome_edge_nodes must be 0 or 1, got " +
+                     std::to_string(dome_edges));
   if (dome_edges == 1) s.edge_quarters = 0b1000;  // the dome (-z)
   // The section's box down to the crest, as on a flat facet: the end caps are shaped on it (the
   // ridge's lower sides would drop the head and bring the socket's rim under the crest closer
