@@ -14,10 +14,18 @@ format_version: 1
 # leg model's data (data/legmodel/leg-model.yaml, bones.trabecular). The fibula has no trabecular
 # solids: its trabecular values repeat the cortical ones so that a solid there is judged like the
 # bone it belongs to.
+# fracture_from: the elements that can make the bone's fracture (the others are still assessed and
+# reported); [] reports the bone without judging it. The distal femur is not judged: it is the
+# rig's load introduction, outside the model's purpose (the below-knee leg, model-spec section 1).
+# The knee pad bears on its cortex directly (the model has no knee skin, patella or capsule to
+# spread the load) and its core is the thesis's 13 MPa trabecular bone, so the 1.5 mm cortex
+# bends as a ring squeezed between the pad and the tibial plateau: in uva-5d (level 0) -s3 passed
+# 120 MPa over 53 % of the medial condyle's area at 49.3 ms, after the tarsal fractures, with
+# 2.9 kN of the plateau's load on two condyle nodes (docs/validation.md).
 bones:
   femur:     {cortical_yield: 120.0e6, trabecular_yield: 35.0e6, crush_principal: 120.0e6, crush_pressure: 40.0e6,
               trabecular_crush_principal: 35.0e6, trabecular_crush_pressure: 11.67e6,
-              fracture_from: [shells, solids]}
+              fracture_from: []}
   tibia:     {cortical_yield: 196.5e6, trabecular_yield: 30.0e6, crush_principal: 196.5e6, crush_pressure: 65.5e6,
               trabecular_crush_principal: 30.0e6, trabecular_crush_pressure: 10.0e6,
               fracture_from: [shells, solids]}

@@ -124,9 +124,6 @@ CriteriaData parse_criteria(const std::string& text, const std::string& source) 
             r.at(b["fracture_from"]),
             "expected \"shells\" or \"solids\" in \"fracture_from\", found \"" + w + "\"");
     }
-    if (from.empty())
-      throw InputError(r.at(b["fracture_from"]),
-                       "expected at least one of \"shells\" and \"solids\" in \"fracture_from\"");
     d.bones[kv.first.as<std::string>()] = lim;
   }
   const YAML::Node ext =

@@ -15,7 +15,7 @@ struct BoneLimits {
   double crush_principal = 0, crush_pressure = 0;   // Pa, cortical bone (shells)
   double trabecular_crush_principal = 0, trabecular_crush_pressure = 0;  // Pa, solids
   // Which of the bone's elements can make a fracture (fracture_from of the data file); the others
-  // are assessed and reported all the same.
+  // are assessed and reported all the same. Neither: the bone is reported but never fractures.
   bool fracture_from_shells = true, fracture_from_solids = true;
 };
 

@@ -134,6 +134,15 @@ struct Peak {
   }
 };
 
+// The element populations that can make the bone's fracture; an empty list is a bone that is
+// assessed and reported but not judged (criteria.yaml: the rig-loaded distal femur).
+json fracture_from(bool shells, bool solids) {
+  json a = json::array();
+  if (shells) a.push_back("shells");
+  if (solids) a.push_back("solids");
+  return a;
+}
+
 }  // namespace
 
 double cell_measure(const VtuState& s, size_t c) {
@@ -343,7 +352,8 @@ std::vector<RegionAssessment> assess_regions(const std::vector<PvdEntry>& states
           {"volume_fraction", vol > 0 ? vol_y / vol : 0.0},
           {"area_fraction", area > 0 ? area_y / area : 0.0},
           {"first_time", opt(first_yield)}}},
-        {"criteria", crit}};
+        {"criteria", crit},
+        {"fracture_from", fracture_from(from_shells, from_solids)}};
     ra.fracture = fracture ? *fracture : json(nullptr);
     if (count == 0) skipped.push_back("region " + label.name + ": no elements carry its region_id");
     out.push_back(std::move(ra));

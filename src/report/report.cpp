@@ -301,7 +301,8 @@ std::string injury_block(const Run& r) {
     h += "<h4>Regions</h4><table class=\"regions\">" +
          row({"bone", "region", "mode", "elements", "peak von Mises [MPa]", "at [ms]",
               "peak s1 [MPa]", "peak -s3 [MPa]", "peak pressure [MPa]", "past yield",
-              "volume / area fraction", "first yield [ms]", "worst criterion (ratio)"},
+              "volume / area fraction", "first yield [ms]", "worst criterion (ratio)",
+              "fracture from"},
              true);
     for (const auto& g : inj["regions"]) {
       std::string worst = "-";
@@ -310,6 +311,9 @@ std::string injury_block(const Run& r) {
         if (c.value("ratio", 0.0) > wr)
           wr = c["ratio"].get<double>(), worst = esc(jstr(c, "criterion")) + " (" + num(wr) + ")";
       const json& py = g.value("past_yield", json::object());
+      std::string from;
+      for (const auto& w : g.value("fracture_from", json::array()))
+        from += (from.empty() ? "" : ", ") + esc(w.get<std::string>());
       h += row({esc(jstr(g, "bone")), esc(jstr(g, "name")), esc(jstr(g, "mode")),
                 jstr(g, "elements"), jnum(g.value("peak_von_mises", json::object()), "value", 1e-6),
                 jnum(g.value("peak_von_mises", json::object()), "time", 1e3, 4),
@@ -317,7 +321,8 @@ std::string injury_block(const Run& r) {
                 jnum(g.value("peak_compression_principal3", json::object()), "value", 1e-6),
                 jnum(g.value("peak_pressure", json::object()), "value", 1e-6), jstr(py, "count"),
                 jnum(py, "volume_fraction") + " / " + jnum(py, "area_fraction"),
-                jnum(py, "first_time", 1e3, 4), worst});
+                jnum(py, "first_time", 1e3, 4), worst,
+                g.contains("fracture_from") ? (from.empty() ? "not judged" : from) : "-"});
     }
     h += "</table>\n";
   }

@@ -349,8 +349,10 @@ TEST(InjuryLocal, FractureExtentOutsideZeroToOneIsRefused) {
 }
 
 // fracture_from says which elements of a bone can make its fracture: with the talus's limited to
-// its shells, 3 MPa of compression in its trabecular solids is still reported as past the
-// criterion (ratio 3 / 2.61), but predicts no fracture; an unknown word is refused at its line.
+// its shells, or to none (a bone reported but not judged, as the shipped femur), 3 MPa of
+// compression in its trabecular solids is still reported as past the criterion (ratio 3 / 2.61),
+// but predicts no fracture; the region names the populations it was judged by; an unknown word is
+// refused at its line.
 TEST(InjuryLocal, FractureFromLimitsWhichElementsCanFractureABone) {
   fixture::Run run;
   run.mesh.parts[3]["name"] = "talus_trabecular";
@@ -366,7 +368,7 @@ TEST(InjuryLocal, FractureFromLimitsWhichElementsCanFractureABone) {
   const size_t at = text.find("fracture_from: [solids]", talus);
   ASSERT_NE(at, std::string::npos);
   for (const auto& [words, fractures] : std::vector<std::pair<std::string, size_t>>{
-           {"[solids]", 1}, {"[shells]", 0}, {"[shells, solids]", 1}}) {
+           {"[solids]", 1}, {"[shells]", 0}, {"[shells, solids]", 1}, {"[]", 0}}) {
     SCOPED_TRACE(words);
     std::string t = text;
     t.replace(at, std::string("fracture_from: [solids]").size(), "fracture_from: " + words);
@@ -378,6 +380,10 @@ TEST(InjuryLocal, FractureFromLimitsWhichElementsCanFractureABone) {
     bool exceeded = false;
     for (const auto& k : region(inj, "body")["criteria"]) exceeded |= k["exceeded"].get<bool>();
     EXPECT_TRUE(exceeded);
+    std::string judged = "[";
+    for (const auto& w : region(inj, "body")["fracture_from"])
+      judged += (judged.size() > 1 ? ", " : "") + w.get<std::string>();
+    EXPECT_EQ(judged + "]", words);
   }
   std::string t = text;
   t.replace(at, std::string("fracture_from: [solids]").size(), "fracture_from: [bricks]");
