@@ -20,8 +20,8 @@ format_version: 1
 # The knee pad bears on its cortex directly (the model has no knee skin, patella or capsule to
 # spread the load) and its core is the thesis's 13 MPa trabecular bone, so the 1.5 mm cortex
 # bends as a ring squeezed between the pad and the tibial plateau: in uva-5d (level 0) -s3 passed
-# 120 MPa over 53 % of the medial condyle's area at 49.3 ms, after the tarsal fractures, with
-# 2.9 kN of the plateau's load on two condyle nodes (docs/validation.md).
+# 120 MPa over 53 % of the medial condyle's area at 49.3 ms, after the tarsal fractures; at 52 ms
+# 2.8 kN of the plateau's 2.9 kN sat on two condyle nodes (docs/validation.md).
 bones:
   femur:     {cortical_yield: 120.0e6, trabecular_yield: 35.0e6, crush_principal: 120.0e6, crush_pressure: 40.0e6,
               trabecular_crush_principal: 35.0e6, trabecular_crush_pressure: 11.67e6,
