@@ -29,7 +29,9 @@ double FoamLaw::update(double& s_hyst, double e_prev, double e, double& tangent)
   }
   const double hi = f_load(e), lo = std::min(f_unload(e), hi);
   s_hyst = std::clamp(s_hyst + slope * (e - e_prev), lo, hi);
-  tangent = std::max({tangent, slope, tension_modulus, lockup_tangent(e)});
+  // The hysteresis part and the lock-up act in parallel (the stress is their sum), so their
+  // stiffnesses add: the larger alone put a crushed pad's step 13 % above its limit at r = 1.9.
+  tangent = std::max(tangent, std::max(slope, tension_modulus) + lockup_tangent(e));
   return s_hyst + lockup(e);
 }
 
@@ -213,7 +215,7 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
     const double trd = d[0][0] + d[1][1] + d[2][2];
     const auto sv = foam_kernel::step_and_viscosity(bn, h(kFoamLengthSlot), tangent, rho0, rho, trd,
                                                     a.q1, a.q2, eta);
-    const double q = sv.q, c = std::sqrt(tangent / rho0);
+    const double q = sv.q, c = sv.c_wave;
     b.dt_stable[e] = sv.dt_stable;
     double work = 0;
     const double dv[6] = {d[0][0], d[1][1], d[2][2], d[0][1], d[1][2], d[2][0]};
@@ -277,6 +279,9 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
         for (int m = 0; m < 4; ++m)
           for (int i = 0; i < 3; ++i) p_after += st(3 * m + i) * qd[m][i];
         b.d_hourglass[e] = 0.25 * (a.dt_prev2 + dt) * (b.hg_power[e] + p_after);
+        // With the current wave speed (foam_kernel.hpp), as the bulk viscosity: with c, the damper
+        // of an element crushed to 5 % passed its explicit limit 2 m / C = V^(1/3) / (8 qh c)
+        // (FoamSolid.CrushedToFivePercentKeepsRunning broke at 0.9 of the step).
         const double cv = 0.25 * qh * rho * c * std::cbrt(vn * vn);
         double p_before = 0;
         for (int m = 0; m < 4; ++m)

@@ -112,8 +112,8 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
   // Stable step and bulk viscosity (foam_kernel::step_and_viscosity).
   const dlanes rho = k.rho0 / J;
   const dlanes trd = d[0][0] + d[1][1] + d[2][2];
-  const auto [dt_stable, q] = foam_lanes::step_and_viscosity(bn, history(kFoamLengthSlot), tangent,
-                                                             k.rho0, rho, trd, a.q1, a.q2, k.eta);
+  const auto [dt_stable, q, c_wave] = foam_lanes::step_and_viscosity(
+      bn, history(kFoamLengthSlot), tangent, k.rho0, rho, trd, a.q1, a.q2, k.eta);
   dlanes d_internal;
   {
     const dlanes dv[6] = {d[0][0], d[1][1], d[2][2], d[0][1], d[1][2], d[2][0]};
@@ -184,8 +184,7 @@ void foam_batch(HexBlock& b, const FoamConsts& k, const HexKernelArgs& a, size_t
       dlanes cb = zero;
       const dlanes v2 = vn * vn;
       for (int l = 0; l < W; ++l) cb[l] = std::cbrt(v2[l]);
-      const dlanes c = vsqrt(tangent / k.rho0);
-      const dlanes cv = 0.25 * k.qh * rho * c * cb;
+      const dlanes cv = 0.25 * k.qh * rho * c_wave * cb;
       dlanes p_before = zero;
       for (int m = 0; m < 4; ++m)
         for (int i = 0; i < 3; ++i) {

@@ -144,7 +144,7 @@ void full_batch(HexBlock& b, const FullConsts& k, const HexKernelArgs& a, size_t
   const dlanes vmc = foam_lanes::centre_rate_of_deformation(xm, v, vc, dc);
   const dlanes trd = dc[0][0] + dc[1][1] + dc[2][2];
   const dlanes rho = k.rho0 * load(b.volume0.data()) / vol;
-  const auto [dt_stable, q] = foam_lanes::step_and_viscosity(
+  const auto [dt_stable, q, c_wave] = foam_lanes::step_and_viscosity(
       bn, history(kFoamFullLengthSlot), tangent, k.rho0, rho, trd, a.q1, a.q2, k.eta);
   work -= 0.5 * (load(b.bulk_q.data()) + q) * trd * vmc * dt;
 

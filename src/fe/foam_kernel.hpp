@@ -50,6 +50,7 @@ inline double centre_rate_of_deformation(const ElementNodes& en, double fallback
 struct StepAndViscosity {
   double dt_stable = 0;  // s
   double q = 0;          // bulk viscosity pressure, Pa
+  double c_wave = 0;     // the current wave speed c lc / lc0, m/s (also the viscous hourglass's)
 };
 
 // The characteristic length of a hexahedron from its centre gradients bn (as hex8.cpp): the
@@ -77,8 +78,13 @@ inline double characteristic_length(const double bn[3][8]) {
 // stretch, and its wave crosses the element in L0 / sqrt(tangent / rho0): the step of the
 // initial shape. In the current configuration that is a wave speed c lc / lc0, used here, so an
 // element crushed to a fifth keeps its initial step instead of a fifth of it (which took mass
-// scaling of crushed pads). The bulk viscosity keeps c = sqrt(tangent / rho0), and the step's
-// viscous terms are those of that pressure. The viscous stress eta D adds a diffusion limit
+// scaling of crushed pads). The linear bulk viscosity takes the same wave speed: its pressure
+// rho lc q2 c_wave (-trd) is then, in a uniaxial crush to height h, a force rho0 q2 c A0 dh/dt,
+// a dashpot of the initial shape's damping ratio q2 at any crush. With c it grew as L0 / h: an
+// element flattened to 0.44 % of its height against the TRL block was damped at 14 times
+// critical, its step fell as h / (2 q2 c) and mass scaling added mass until the run broke
+// (trl-lateral-4, level 1, docs/validation.md). The quadratic term is bounded by the closing
+// speed (q1 |dh/dt|) and stays as it was. The viscous stress eta D adds a diffusion limit
 // dt <= lc^2 rho / (2 eta).
 inline StepAndViscosity step_and_viscosity(const double bn[3][8], double lc0, double tangent,
                                            double rho0, double rho, double trd, double q1,
@@ -87,10 +93,11 @@ inline StepAndViscosity step_and_viscosity(const double bn[3][8], double lc0, do
   const double c = std::sqrt(tangent / rho0);
   const double c_wave = lc0 > 0 ? c * lc / lc0 : c;
   StepAndViscosity out;
+  out.c_wave = c_wave;
   double qv = 0;
   if (trd < 0) {
-    out.q = rho * lc * (q1 * lc * trd * trd - q2 * c * trd);
-    qv = q1 * lc * -trd + q2 * c;
+    out.q = rho * lc * (q1 * lc * trd * trd - q2 * c_wave * trd);
+    qv = q1 * lc * -trd + q2 * c_wave;
   }
   out.dt_stable = lc / (qv + std::sqrt(qv * qv + c_wave * c_wave));
   if (eta > 0) out.dt_stable = std::min(out.dt_stable, lc * lc * rho / (2.0 * eta));

@@ -153,9 +153,9 @@ inline void law_lanes(const FoamLaw& law, const dlanes (&ar)[3][3], dlanes J, dl
     const mlanes locked = e > ec;
     const dlanes lt = locked ? slope * r * r : zero;
     const dlanes lock = locked ? slope * (1 - ec) * (r - 1) : zero;
-    dlanes t_cmp = tangent < slope ? splat(slope) : tangent;
-    t_cmp = t_cmp < E ? splat(E) : t_cmp;
-    t_cmp = t_cmp < lt ? lt : t_cmp;
+    // std::max(tangent, std::max(slope, E) + lockup_tangent(e)), as FoamLaw::update.
+    const dlanes t_sum = (slope < E ? E : slope) + lt;
+    const dlanes t_cmp = tangent < t_sum ? t_sum : tangent;
     const dlanes pc = tension ? s_ten : s_cmp + lock;
     sh[i] = tension ? s_ten : s_cmp;
     eps[i] = e;
@@ -167,7 +167,7 @@ inline void law_lanes(const FoamLaw& law, const dlanes (&ar)[3][3], dlanes J, dl
 }
 
 struct StepAndViscosity {
-  dlanes dt_stable, q;
+  dlanes dt_stable, q, c_wave;
 };
 
 // foam_kernel::step_and_viscosity on every lane.
@@ -195,8 +195,9 @@ inline StepAndViscosity step_and_viscosity(const dlanes (&bn)[3][8], dlanes lc0,
   const dlanes c_wave = lc0 > zero ? c * lc / lc0 : c;
   const mlanes comp = trd < zero;
   StepAndViscosity out;
-  out.q = comp ? rho * lc * (q1 * lc * trd * trd - q2 * c * trd) : zero;
-  const dlanes qv = comp ? q1 * lc * -trd + q2 * c : zero;
+  out.c_wave = c_wave;
+  out.q = comp ? rho * lc * (q1 * lc * trd * trd - q2 * c_wave * trd) : zero;
+  const dlanes qv = comp ? q1 * lc * -trd + q2 * c_wave : zero;
   out.dt_stable = lc / (qv + vsqrt(qv * qv + c_wave * c_wave));
   if (eta > 0) {
     const dlanes diff = lc * lc * rho / (2.0 * eta);

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "../engine/model_builder.hpp"
+#include "core/constants.hpp"
 #include "engine/solver.hpp"
 #include "fe/foam.hpp"
 
@@ -265,16 +267,19 @@ TEST(FoamEigen, WarmStartConvergesAndKeepsTheDirectionOrder) {
 
 namespace {
 
-// Central-difference free vibration of one plantar-tissue element held crushed to 40 % of its
-// height by constant external forces, run on the element kernel alone. Returns the element's
-// step estimate (dt_est) and, for a run at ratio * dt_est, the largest excursion of the height
-// from the crushed one divided by the height's starting amplitude 2 v0 / omega.
+// Central-difference free vibration of one plantar-tissue element held crushed by constant
+// external forces (to 40 % of its height unless `path` says otherwise), run on the element kernel
+// alone. Returns the element's step estimate (dt_est), for a run at ratio * dt_est the largest
+// excursion of the height from the crushed one divided by the height's starting amplitude
+// 2 v0 / omega (growth), and the height's successive positive peaks about the crushed height.
 struct CrushedRun {
   double dt_est = 0;
   double growth = 0;
+  std::vector<double> peaks;
 };
 
-CrushedRun crushed_vibration(int elform, double ratio) {
+CrushedRun crushed_vibration(int elform, double ratio, std::vector<double> path = {0.3, 0.6, 0.598},
+                             double q2 = 0.0, int steps = 400) {
   const double L = 0.01, rho = 1000;
   const Material mat = plantar();
   HexBlock b;
@@ -295,11 +300,11 @@ CrushedRun crushed_vibration(int elform, double ratio) {
   foam_prepare(b, x0, y0, z0);
   HexMaterial hm;
   hm.mat = &mat;
-  HexKernelArgs a{x, y, z, vx, vy, vz, 1e-7, 1e-7, 0.0, 0.0};
+  HexKernelArgs a{x, y, z, vx, vy, vz, 1e-7, 1e-7, 0.0, q2};
   std::vector<double> f(24);
-  // Loaded to 60 % strain, then eased back to 59.8 %: inside the hysteresis band, where a small
+  // Loaded along the path and eased back at its end: inside the hysteresis band, where a small
   // vibration follows the hysteresis slope both ways.
-  for (double e : {0.3, 0.6, 0.598}) {
+  for (double e : path) {
     for (int n = 0; n < 8; ++n) z[n] = (1 - e) * L * nz[n];
     foam_hex_forces(b, hm, a, 0, 1, f.data());
   }
@@ -312,11 +317,16 @@ CrushedRun crushed_vibration(int elform, double ratio) {
   for (int n = 0; n < 8; ++n) vz[n] = nz[n] > 0 ? v0 : -v0;
   const double h0 = z[4] - z[0], amp = 2 * v0 / omega, dt = ratio * out.dt_est;
   a.dt_prev = a.dt_prev2 = dt;
-  for (int it = 0; it < 400; ++it) {
+  double u_prev2 = 0, u_prev = 0;
+  for (int it = 0; it < steps; ++it) {
     for (int n = 0; n < 8; ++n) z[n] += dt * vz[n];
     foam_hex_forces(b, hm, a, 0, 1, f.data());
     for (int n = 0; n < 8; ++n) vz[n] += dt * (f_ext[3 * n + 2] - f[3 * n + 2]) / m_node;
-    out.growth = std::max(out.growth, std::abs(z[4] - z[0] - h0) / amp);
+    const double u = z[4] - z[0] - h0;
+    out.growth = std::max(out.growth, std::abs(u) / amp);
+    if (it >= 2 && u_prev > u_prev2 && u_prev >= u && u_prev > 0) out.peaks.push_back(u_prev);
+    u_prev2 = u_prev;
+    u_prev = u;
   }
   return out;
 }
@@ -340,5 +350,34 @@ TEST(FoamSolid, CrushedElementKeepsTheStepOfItsInitialShape) {
     EXPECT_LT(stable.growth, 5.0);
     EXPECT_GT(stable.growth, 0.5);  // it did vibrate
     EXPECT_GT(crushed_vibration(elform, 1.05).growth, 1e3);
+  }
+}
+
+// The linear bulk viscosity damps a crushed foam element as it damps the element's initial shape.
+// In a uniaxial crush to height h its pressure rho lc q2 c_wave (-tr D), c_wave = c lc / lc0
+// (fe/foam_kernel.hpp), is a force rho0 q2 c A0 dh/dt on the faces: a dashpot whose damping
+// ratio against the mode omega = 2 c / L0 is q2 at any crush. Acting in compression only, it
+// takes a factor exp(-pi q2) off the amplitude per period (half a period of damping at ratio q2;
+// Belytschko, Liu and Moran 2000, 6.3, for the damped two-mass oscillator). Held at 40 % of its
+// height (the hysteresis slope) and at 1.2 % (deep in the lock-up, 69 times stiffer) the element
+// must lose the same share per period. With the wave speed c in the viscosity the damping ratio
+// was q2 L0 / h: 2.5 times the share at 40 % and overdamped, no vibration left, at 1.2 %; that
+// step fell as h / (2 q2 c) and broke trl-lateral-4 at level 1 (docs/validation.md).
+TEST(FoamSolid, BulkViscosityDampsACrushedElementAsItsInitialShape) {
+  const double q2 = 0.06, expected = std::exp(-constants::pi * q2);
+  for (int elform : {1, 2}) {
+    SCOPED_TRACE(elform);
+    auto decay = [&](std::vector<double> path) {
+      // 0.05 of the step: some 60 steps per period, where the central difference is exact to a
+      // fraction of a percent.
+      const CrushedRun r = crushed_vibration(elform, 0.05, path, q2, 1500);
+      EXPECT_GE(r.peaks.size(), 6u);
+      if (r.peaks.size() < 6) return 0.0;
+      return std::pow(r.peaks[5] / r.peaks[0], 1.0 / 5.0);
+    };
+    const double at40 = decay({0.3, 0.6, 0.598});
+    const double at1 = decay({0.3, 0.6, 0.9, 0.99, 0.988});
+    EXPECT_NEAR(at40, expected, 0.02 * expected);
+    EXPECT_NEAR(at1, expected, 0.02 * expected);
   }
 }
