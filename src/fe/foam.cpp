@@ -215,7 +215,7 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
     const double trd = d[0][0] + d[1][1] + d[2][2];
     const auto sv = foam_kernel::step_and_viscosity(bn, h(kFoamLengthSlot), tangent, rho0, rho, trd,
                                                     a.q1, a.q2, eta);
-    const double q = sv.q, c = sv.c_wave;
+    const double q = sv.q;
     b.dt_stable[e] = sv.dt_stable;
     double work = 0;
     const double dv[6] = {d[0][0], d[1][1], d[2][2], d[0][1], d[1][2], d[2][0]};
@@ -282,7 +282,7 @@ HexKernelStatus foam_hex_forces_scalar(HexBlock& b, const HexMaterial& hm, const
         // With the current wave speed (foam_kernel.hpp), as the bulk viscosity: with c, the damper
         // of an element crushed to 5 % passed its explicit limit 2 m / C = V^(1/3) / (8 qh c)
         // (FoamSolid.CrushedToFivePercentKeepsRunning broke at 0.9 of the step).
-        const double cv = 0.25 * qh * rho * c * std::cbrt(vn * vn);
+        const double cv = 0.25 * qh * rho * sv.c_wave * std::cbrt(vn * vn);
         double p_before = 0;
         for (int m = 0; m < 4; ++m)
           for (int i = 0; i < 3; ++i) {
