@@ -188,7 +188,8 @@ rigid_bodies:
 # Ligament attachments, muscle ends and sensor sites as points on a bone's outer surface in its
 # own sweep coordinates: tau in [0,1] along the bone (tibia/fibula: proximal to distal, theta in deg
 # from anterior, 90 lateral; femur (horizontal, knee at 90 deg) and foot bones: posterior to anterior,
-# theta 0 lateral, 90 inferior). All positions: placeholder (anatomical descriptions).
+# theta 0 lateral, 90 inferior). All positions: placeholder (anatomical descriptions). A fourth
+# value is the attachment's own patch radius in mm (otherwise attachment_radius).
 attachments:
   lig_ATiT_tibia: [tibia, 0.985, -60]
   lig_ATiT_talus: [talus, 0.72, -60]
@@ -225,6 +226,12 @@ attachments:
   muscle_soleus_origin: [fibula, 0.15, 180]
   muscle_gastrocnemius_lateral_origin: [femur, 0.8, 70]
   muscle_gastrocnemius_medial_origin: [femur, 0.8, 110]
-  muscle_achilles_insertion: [calcaneus, 0.02, -90]
+  # The Achilles tendon inserts across the posterior face of the calcaneal tuberosity, from its
+  # medial to its lateral border (Chao et al. 1997, Foot Ankle Int 18:81), as a crescent of mean
+  # radius of curvature 20.4 mm in transverse section (Lohrer et al. 2008, Clin Orthop 466:2230):
+  # a footprint about 20 mm across, radius 10 mm. On the 4 mm patch of the other attachments the
+  # tendon's 1-2 kN went into three shell nodes; at level 1 uva-7d's clamping tore the 0.1 mm
+  # cortex under them (plastic strain 0.8 at 6.5 ms) and the run failed at 8.7 ms.
+  muscle_achilles_insertion: [calcaneus, 0.02, -90, 10]
   sensor_tibia_cube: [tibia, 0.35, 0]
   sensor_foot_cube: [tarsals, 0.6, -150]

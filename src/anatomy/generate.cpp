@@ -1344,8 +1344,8 @@ void Generator::sets() {
     surf[name] = std::move(s);
     surf_gid[name] = std::move(ids);
   }
-  const double rad = P("attachment_radius");
   for (const auto& a : p_.attachments) {
+    const double rad = a.radius > 0 ? a.radius : P("attachment_radius");
     auto it = bones_.find(a.bone);
     if (it == bones_.end())
       throw InputError("anatomy data: attachment '" + a.name + "' on unknown bone '" + a.bone +

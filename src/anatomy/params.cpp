@@ -212,14 +212,21 @@ AnatomyParams load_anatomy_params(const std::string& preset,
 
   for (const auto& kv : require(file, root, "attachments")) {
     const YAML::Node e = kv.second;
-    if (!e.IsSequence() || e.size() != 3)
+    if (!e.IsSequence() || (e.size() != 3 && e.size() != 4))
       throw InputError(where(file, e), "attachment '" + kv.first.as<std::string>() +
-                                           "': expected [bone, tau, theta_deg]");
+                                           "': expected [bone, tau, theta_deg] or [bone, tau, "
+                                           "theta_deg, radius_mm]");
     Attachment a;
     a.name = kv.first.as<std::string>();
     a.bone = e[0].as<std::string>();
     a.tau = to_double(file, e[1], "tau");
     a.theta = kDeg * to_double(file, e[2], "theta");
+    if (e.size() == 4) {
+      a.radius = 1e-3 * to_double(file, e[3], "radius_mm");
+      if (!(a.radius > 0))
+        throw InputError(where(file, e[3]),
+                         "attachment '" + a.name + "': radius_mm must be positive");
+    }
     p.attachments.push_back(a);
   }
 

@@ -27,6 +27,7 @@ struct PartProps {
 struct Attachment {
   std::string name, bone;
   double tau = 0, theta = 0;  // theta in rad
+  double radius = 0;          // m: the patch's own spread; 0 takes attachment_radius
 };
 
 struct AnatomyParams {

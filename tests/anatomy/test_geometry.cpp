@@ -663,6 +663,40 @@ TEST(AnatomySets, LigamentLandmarkAndArticularSetsExist) {
   EXPECT_LT(lat.x, med.x);
 }
 
+// The Achilles insertion spreads over its footprint (radius 10 mm, anatomy.yaml) at every level,
+// so the tendon's kilonewtons load a fixed area of the 0.1 mm calcaneal cortex. On the 4 mm patch
+// it kept three nodes at levels 0 and 1 (largest weight 0.5 at level 1) and uva-7d tore the cortex
+// at level 1.
+TEST(AnatomySets, AchillesInsertionSpreadsOverItsFootprintAtEveryLevel) {
+  Vec3 mean[3];
+  std::size_t count[3]{};
+  for (int level = 0; level < 3; ++level) {
+    const LegMesh& m = leg("male50", level);
+    const AttachmentWeights* a = m.find_attachment_weights("muscle_achilles_insertion");
+    ASSERT_NE(a, nullptr);
+    count[level] = a->nodes.size();
+    double wmax = 0;
+    for (std::size_t i = 0; i < a->nodes.size(); ++i) {
+      mean[level] += a->weights[i] * m.node(a->nodes[i]);
+      wmax = std::max(wmax, a->weights[i]);
+    }
+    double spread = 0;  // weighted RMS distance of the nodes from their mean
+    for (std::size_t i = 0; i < a->nodes.size(); ++i) {
+      const Vec3 d = m.node(a->nodes[i]) - mean[level];
+      spread += a->weights[i] * dot(d, d);
+    }
+    EXPECT_GT(std::sqrt(spread), 4e-3) << "level " << level;
+    if (level > 0) {
+      EXPECT_LT(wmax, 0.1) << "level " << level;
+    }
+  }
+  // About four times the nodes per level (the element edges halve), the same point to 1 mm.
+  EXPECT_GE(count[1], 3 * count[0]);
+  EXPECT_GE(count[2], 3 * count[1]);
+  EXPECT_LT(norm(mean[0] - mean[2]), 1e-3);
+  EXPECT_LT(norm(mean[1] - mean[2]), 1e-3);
+}
+
 TEST(AnatomyRegions, ElementsCarryInjuryRegions) {
   const LegMesh& m = leg("male50", 1);
   std::set<std::string> names;

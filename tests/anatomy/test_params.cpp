@@ -147,5 +147,30 @@ TEST_F(DataDir, BadNumberNamesFileAndLine) {
   }
 }
 
+// An attachment's optional fourth value is its own patch radius (mm); others take
+// attachment_radius. A radius that is not positive names the attachment and its line.
+TEST_F(DataDir, AttachmentRadiusIsReadInMillimetresAndMustBePositive) {
+  write_variant("muscle_achilles_insertion: [calcaneus, 0.02, -90, 10]",
+                "muscle_achilles_insertion: [calcaneus, 0.02, -90, 7.5]");
+  const AnatomyParams p = load_anatomy_params("male50", {});
+  double achilles = -1, other = -1;
+  for (const auto& a : p.attachments) {
+    if (a.name == "muscle_achilles_insertion") achilles = a.radius;
+    if (a.name == "lig_ATiT_talus") other = a.radius;
+  }
+  EXPECT_NEAR(achilles, 7.5e-3, 1e-15);
+  EXPECT_EQ(other, 0.0);
+  write_variant("muscle_achilles_insertion: [calcaneus, 0.02, -90, 10]",
+                "muscle_achilles_insertion: [calcaneus, 0.02, -90, 0]");
+  try {
+    load_anatomy_params("male50", {});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_GT(e.where().line, 1);
+    EXPECT_NE(std::string(e.what()).find("muscle_achilles_insertion"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("radius_mm must be positive"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace legsim::anatomy
