@@ -665,8 +665,7 @@ TEST(AnatomySets, LigamentLandmarkAndArticularSetsExist) {
 
 // The Achilles insertion spreads over its footprint (radius 10 mm, anatomy.yaml) at every level,
 // so the tendon's kilonewtons load a fixed area of the 0.1 mm calcaneal cortex. On the 4 mm patch
-// it kept three nodes at levels 0 and 1 (largest weight 0.5 at level 1) and uva-7d tore the cortex
-// at level 1.
+// it kept three nodes at levels 0 and 1, and uva-7d tore the cortex at level 1.
 TEST(AnatomySets, AchillesInsertionSpreadsOverItsFootprintAtEveryLevel) {
   Vec3 mean[3];
   std::size_t count[3]{};
